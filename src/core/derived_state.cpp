@@ -1,0 +1,291 @@
+#include "core/derived_state.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "lighting/reference_math.hpp"
+#include "raster/shade.hpp"
+
+namespace fgl {
+namespace {
+
+// Mesa's CPU-side NORMALIZE_3FV: C-order dot, leave a zero vector alone.
+void normalize3c(float v[3]) {
+  float len = refmath::dot3c(v, v);
+  if (len != 0.0f) {
+    len = 1.0f / std::sqrt(len);
+    v[0] *= len;
+    v[1] *= len;
+    v[2] *= len;
+  }
+}
+
+uint8_t colorMaterialBits(GLenum mode) {
+  switch (mode) {
+    case GL_AMBIENT: return kCmAmbient;
+    case GL_DIFFUSE: return kCmDiffuse;
+    case GL_SPECULAR: return kCmSpecular;
+    case GL_EMISSION: return kCmEmission;
+    default: return kCmAmbient | kCmDiffuse;  // GL_AMBIENT_AND_DIFFUSE
+  }
+}
+
+void deriveLighting(GLState& st, DerivedState& d) {
+  const LightingState& ls = st.lighting;
+  Matrix& mv = st.transform.modelview.top();
+  LightingUniforms& u = d.lightingUniforms;
+  u = LightingUniforms{};
+  u.mode = d.mode == Mode::Spec ? LightingMode::Spec : LightingMode::Reference;
+  u.twoSide = ls.twoSide;
+  u.separateSpecular = ls.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  u.localViewer = ls.localViewer;
+
+  bool positionalOrSpot = false;
+  for (const Light& l : ls.lights)
+    if (l.enabled && (l.eyePosition[3] != 0.0f || l.spotCutoff != 180.0f)) positionalOrSpot = true;
+  // The reference lights in object space only when nothing needs eye coordinates.
+  const bool eyeSpace =
+      positionalOrSpot || u.localViewer || u.separateSpecular || !mv.isLengthPreserving();
+  d.eyeSpaceLighting = eyeSpace;
+  d.transformNormals = eyeSpace;
+  d.normalize = st.transform.normalize;
+  d.scaleNormals = !d.normalize && (eyeSpace == st.transform.rescaleNormal);
+
+  const float* inv = mv.inverse();
+  std::memcpy(d.modelviewInverse, inv, sizeof(d.modelviewInverse));
+  d.normalScale = 1.0f;
+  if (!mv.isLengthPreserving()) {
+    float f = inv[2] * inv[2] + inv[6] * inv[6] + inv[10] * inv[10];
+    if (f < 1e-12f) f = 1.0f;
+    d.normalScale = eyeSpace ? 1.0f / std::sqrt(f) : std::sqrt(f);
+  }
+
+  float eyeZ[3] = {0, 0, 1};
+  if (!eyeSpace) {
+    const float z[3] = {0, 0, 1};
+    Matrix::transformNormal(z, mv.data(), eyeZ);
+  }
+
+  if (ls.colorMaterialEnabled) {
+    const uint8_t bits = colorMaterialBits(ls.colorMaterialMode);
+    if (ls.colorMaterialFace != GL_BACK) u.colorMaterial[0] = bits;
+    if (ls.colorMaterialFace != GL_FRONT) u.colorMaterial[1] = bits;
+  }
+  for (int face = 0; face < 2; ++face) {
+    const Material& m = ls.material[static_cast<size_t>(face)];
+    for (int c = 0; c < 3; ++c) {
+      u.sceneColor[face][c] = ls.modelAmbient[static_cast<size_t>(c)] * m.ambient[static_cast<size_t>(c)] +
+                              m.emission[static_cast<size_t>(c)];
+      u.materialAmbient[face][c] = m.ambient[static_cast<size_t>(c)];
+      u.materialEmission[face][c] = m.emission[static_cast<size_t>(c)];
+    }
+    u.sceneColor[face][3] = m.diffuse[3];
+    u.materialDiffuseAlpha[face] = m.diffuse[3];
+    u.shininess[face] = m.shininess;
+  }
+  for (int c = 0; c < 3; ++c) u.modelAmbient[c] = ls.modelAmbient[static_cast<size_t>(c)];
+  u.shininessZero = !(ls.material[0].shininess != 0.0f || (ls.twoSide && ls.material[1].shininess != 0.0f));
+
+  d.needEyePosition = false;
+  for (const Light& l : ls.lights) {
+    if (!l.enabled) continue;
+    LightUniforms& L = u.lights[static_cast<size_t>(u.numLights++)];
+    L.directional = l.eyePosition[3] == 0.0f;
+    L.spot = l.spotCutoff != 180.0f;
+    L.attenuated = l.constantAttenuation != 1.0f || l.linearAttenuation != 0.0f || l.quadraticAttenuation != 0.0f;
+    if (!L.directional) d.needEyePosition = true;
+    float pos[4];
+    if (eyeSpace) {
+      std::memcpy(pos, l.eyePosition.data(), sizeof(pos));
+    } else {
+      Matrix::transformPoint(inv, l.eyePosition.data(), pos);
+    }
+    if (L.directional) {
+      float p[3] = {pos[0], pos[1], pos[2]};
+      normalize3c(p);
+      std::memcpy(L.positionNormalized, p, sizeof(p));
+      float h[3] = {p[0] + eyeZ[0], p[1] + eyeZ[1], p[2] + eyeZ[2]};
+      normalize3c(h);
+      std::memcpy(L.halfVector, h, sizeof(h));
+    } else {
+      const float wInv = 1.0f / pos[3];
+      pos[0] *= wInv;
+      pos[1] *= wInv;
+      pos[2] *= wInv;
+    }
+    std::memcpy(L.position, pos, sizeof(pos));
+    if (L.spot) {
+      float s[3] = {l.eyeSpotDirection[0], l.eyeSpotDirection[1], l.eyeSpotDirection[2]};
+      normalize3c(s);
+      if (!eyeSpace) {
+        float t[3];
+        Matrix::transformNormal(s, mv.data(), t);
+        std::memcpy(s, t, sizeof(s));
+      }
+      normalize3c(s);
+      std::memcpy(L.spotDirection, s, sizeof(s));
+    }
+    L.cosCutoff = l.cosCutoff;
+    L.kc = l.constantAttenuation;
+    L.kl = l.linearAttenuation;
+    L.kq = l.quadraticAttenuation;
+    L.spotExponent = l.spotExponent;
+    for (int c = 0; c < 3; ++c) {
+      const size_t cc = static_cast<size_t>(c);
+      L.ambient[c] = l.ambient[cc];
+      L.diffuse[c] = l.diffuse[cc];
+      L.specular[c] = l.specular[cc];
+      for (int face = 0; face < 2; ++face) {
+        const Material& m = ls.material[static_cast<size_t>(face)];
+        L.productAmbient[face][c] = l.ambient[cc] * m.ambient[cc];
+        L.productDiffuse[face][c] = l.diffuse[cc] * m.diffuse[cc];
+        L.productSpecular[face][c] = l.specular[cc] * m.specular[cc];
+      }
+    }
+  }
+  if (u.localViewer) d.needEyePosition = true;
+}
+
+}  // namespace
+
+std::string PipelineKey::toString() const {
+  std::ostringstream s;
+  s << "mode=" << modeName(mode);
+  if (lighting) {
+    s << " light[" << lightKernels << "]" << (eyeSpaceLighting ? " eye" : " object");
+    if (twoSide) s << " twoside";
+    if (separateSpecular) s << " sepspec";
+    if (localViewer) s << " localviewer";
+    if (shininessZero) s << " shin0";
+    if (colorMaterial[0] | colorMaterial[1])
+      s << " colormat=" << int(colorMaterial[0]) << "/" << int(colorMaterial[1]);
+    if (normalize) s << " normalize";
+    if (rescaleNormal) s << " rescale";
+  } else {
+    s << " unlit";
+  }
+  s << (flat ? " flat" : " smooth");
+  if (userPlanes) s << " clipplanes=0x" << std::hex << userPlanes << std::dec;
+  if (cull) s << " cull";
+  if (polygonModeFront != GL_FILL || polygonModeBack != GL_FILL) s << " unfilled";
+  s << " frag[" << fragmentKernel << "]";
+  return s.str();
+}
+
+void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedState& d) {
+  d.mode = mode;
+  Matrix& mv = st.transform.modelview.top();
+  Matrix& proj = st.transform.projection.top();
+  mv.analyse();
+  // User planes to clip space first: it analyses the projection, as the reference does before forming P*MV.
+  d.userPlaneMask = st.transform.clipPlanesEnabled;
+  if (d.userPlaneMask) {
+    proj.analyse();
+    const float* pinv = proj.inverse();
+    for (int i = 0; i < kMaxUserPlanes; ++i) {
+      if (!(d.userPlaneMask & (1u << i))) continue;
+      const auto& e = st.transform.eyeClipPlanes[static_cast<size_t>(i)];
+      auto& c = d.userPlanes[static_cast<size_t>(i)];
+      for (int j = 0; j < 4; ++j)
+        c[static_cast<size_t>(j)] = e[0] * pinv[4 * j] + e[1] * pinv[4 * j + 1] + e[2] * pinv[4 * j + 2] + e[3] * pinv[4 * j + 3];
+    }
+  }
+
+  const Matrix mvp = Matrix::product(proj, mv);
+  std::memcpy(d.mvp, mvp.data(), sizeof(d.mvp));
+  std::memcpy(d.modelview, mv.data(), sizeof(d.modelview));
+
+
+  d.lighting = st.lighting.enabled;
+  d.needEyePosition = false;
+  if (d.lighting) deriveLighting(st, d);
+  d.clampVertexColor = st.clampVertexColor;
+
+  const ViewportState& vp = st.viewport;
+  d.viewport = ViewportTransform::make(vp.x, vp.y, vp.width, vp.height, vp.nearVal, vp.farVal, fb.height);
+
+  const RasterState& rs = st.raster;
+  d.flatShade = st.lighting.shadeModel == GL_FLAT;
+  d.twoSideColors = d.lighting && st.lighting.twoSide;
+  d.cullFront = rs.cullEnabled && (rs.cullFace == GL_FRONT || rs.cullFace == GL_FRONT_AND_BACK);
+  d.cullBack = rs.cullEnabled && (rs.cullFace == GL_BACK || rs.cullFace == GL_FRONT_AND_BACK);
+  d.frontIsCCW = rs.frontFace == GL_CCW;
+  d.polygonModeFront = rs.polygonModeFront;
+  d.polygonModeBack = rs.polygonModeBack;
+  d.offsetFill = rs.offsetFill;
+  d.offsetLine = rs.offsetLine;
+  d.offsetPoint = rs.offsetPoint;
+  d.offsetFactor = rs.offsetFactor;
+  d.offsetUnits = rs.offsetUnits;
+
+  FragmentState& fs = d.fragment;
+  const bool separate = d.lighting && st.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  fs.colorSum = separate;
+  d.numVaryings = separate ? 8 : 4;
+  d.perspectiveMask = separate ? 0xffu : 0x0fu;
+  fs.depthTest = st.depth.testEnabled && fb.hasDepth;
+  fs.depthFunc = st.depth.func;
+  fs.depthWrite = st.depth.writeMask;
+  fs.alphaTest = st.color.alphaTestEnabled;
+  fs.alphaFunc = st.color.alphaFunc;
+  fs.alphaRef = st.color.alphaRef;
+  fs.blend = st.color.blendEnabled && !(st.color.blendSrc == GL_ONE && st.color.blendDst == GL_ZERO);
+  fs.blendSrc = st.color.blendSrc;
+  fs.blendDst = st.color.blendDst;
+  uint32_t mask = 0;
+  for (int c = 0; c < 4; ++c)
+    if (st.color.writeMask[static_cast<size_t>(c)]) mask |= 0xffu << (8 * c);
+  fs.colorWriteMask = mask;
+  fs.xmin = 0;
+  fs.xmax = fb.width - 1;
+  fs.ymin = 0;
+  fs.ymax = fb.height - 1;
+  if (st.scissor.enabled) {
+    // GL scissor box (y up) to the Y-down pixel space.
+    const int64_t sx0 = st.scissor.x, sx1 = int64_t(st.scissor.x) + st.scissor.width - 1;
+    const int64_t gy0 = st.scissor.y, gy1 = int64_t(st.scissor.y) + st.scissor.height - 1;
+    fs.xmin = static_cast<int>(std::max<int64_t>(fs.xmin, sx0));
+    fs.xmax = static_cast<int>(std::min<int64_t>(fs.xmax, sx1));
+    fs.ymin = static_cast<int>(std::max<int64_t>(fs.ymin, int64_t(fb.height) - 1 - gy1));
+    fs.ymax = static_cast<int>(std::min<int64_t>(fs.ymax, int64_t(fb.height) - 1 - gy0));
+  }
+  d.drawsNothing = fs.drawsNothing() || (mask == 0 && !(fs.depthTest && fs.depthWrite));
+
+  d.line = raster::LineState{};
+  d.line.width = rs.lineWidth;
+  d.line.flatShade = d.flatShade;
+  d.line.numVaryings = d.numVaryings;
+  d.line.perspectiveMask = d.flatShade ? 0u : d.perspectiveMask;
+  d.lineStipple = rs.lineStippleEnabled;
+  d.point = raster::PointState{};
+  d.point.size = rs.pointSize;
+  d.point.numVaryings = d.numVaryings;
+  d.point.perspectiveMask = d.perspectiveMask;
+
+  PipelineKey& k = d.key;
+  k = PipelineKey{};
+  k.mode = mode;
+  k.lighting = d.lighting;
+  if (d.lighting) {
+    const LightingUniforms& u = d.lightingUniforms;
+    k.eyeSpaceLighting = d.eyeSpaceLighting;
+    k.lightKernels = describeLightKernels(u);
+    k.twoSide = u.twoSide;
+    k.separateSpecular = u.separateSpecular;
+    k.localViewer = u.localViewer;
+    k.shininessZero = u.shininessZero;
+    k.colorMaterial[0] = u.colorMaterial[0];
+    k.colorMaterial[1] = u.colorMaterial[1];
+    k.normalize = d.normalize;
+    k.rescaleNormal = st.transform.rescaleNormal;
+  }
+  k.flat = d.flatShade;
+  k.userPlanes = d.userPlaneMask;
+  k.cull = d.cullFront || d.cullBack;
+  k.polygonModeFront = d.polygonModeFront;
+  k.polygonModeBack = d.polygonModeBack;
+  k.fragmentKernel = raster::describeFragmentKernel(fs);
+}
+
+}  // namespace fgl

@@ -1,0 +1,92 @@
+// DerivedState: the one validated snapshot that every pipeline stage reads.
+// It is rebuilt from GLState at the first draw after a state change and holds
+// everything a stage needs in the form that stage consumes (matrices,
+// lighting uniforms, viewport constants, clip planes in clip space, raster and
+// fragment state), plus the PipelineKey that names the specialised kernels.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "clip/clipper.hpp"
+#include "fixedgl/context.hpp"
+#include "fragment/fragment_state.hpp"
+#include "framebuffer/framebuffer.hpp"
+#include "lighting/lighting.hpp"
+#include "raster/line_setup.hpp"
+#include "raster/point_setup.hpp"
+#include "raster/triangle_setup.hpp"
+#include "state/gl_state.hpp"
+#include "transform/viewport.hpp"
+
+namespace fgl {
+
+// Which pipeline features the current state uses; printable.
+struct PipelineKey {
+  bool lighting = false;
+  bool eyeSpaceLighting = false;
+  std::string lightKernels;
+  bool twoSide = false, separateSpecular = false, localViewer = false, shininessZero = false;
+  uint8_t colorMaterial[2]{};
+  bool normalize = false, rescaleNormal = false;
+  bool flat = false;
+  uint32_t userPlanes = 0;
+  bool cull = false;
+  GLenum polygonModeFront = GL_FILL, polygonModeBack = GL_FILL;
+  std::string fragmentKernel;
+  Mode mode = Mode::Reference;
+  std::string toString() const;
+};
+
+struct DerivedState {
+  // transform
+  float mvp[16]{};
+  float modelview[16]{};
+  float modelviewInverse[16]{};
+  bool needEyePosition = false;  // positional lights, local viewer
+  // lighting
+  bool lighting = false;
+  bool eyeSpaceLighting = true;
+  bool transformNormals = false;  // multiply by the inverse-transpose (eye-space lighting)
+  bool normalize = false;
+  bool scaleNormals = false;      // multiply by normalScale
+  float normalScale = 1.0f;
+  LightingUniforms lightingUniforms;
+  bool clampVertexColor = true;
+  // viewport and clipping
+  ViewportTransform viewport;
+  std::array<std::array<float, 4>, kMaxUserPlanes> userPlanes{};  // clip space
+  uint32_t userPlaneMask = 0;
+  // primitive / raster
+  bool flatShade = false;
+  bool twoSideColors = false;
+  bool cullFront = false, cullBack = false;
+  bool frontIsCCW = true;
+  GLenum polygonModeFront = GL_FILL, polygonModeBack = GL_FILL;
+  bool offsetFill = false, offsetLine = false, offsetPoint = false;
+  float offsetFactor = 0, offsetUnits = 0;
+  raster::LineState line;
+  bool lineStipple = false;
+  raster::PointState point;
+  int numVaryings = 4;
+  uint32_t perspectiveMask = 0;
+  FragmentState fragment;
+  bool drawsNothing = false;
+  Mode mode = Mode::Reference;
+  PipelineKey key;
+};
+
+// Rebuilds the snapshot. Analyses the modelview/projection matrices at the
+// points the reference does.
+void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedState& out);
+
+// Scratch buffers reused by every draw (no allocation per draw after warm-up).
+struct PipelineScratch {
+  std::vector<float> eye;      // 4 per vertex
+  std::vector<float> normals;  // 3 per vertex
+  std::vector<float> colors;   // 4 per vertex (inputs for colour material)
+  std::vector<float> acc;      // 16 per vertex: front0, front1, back0, back1
+};
+
+}  // namespace fgl

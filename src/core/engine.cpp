@@ -1,0 +1,234 @@
+// Engine core: construction, errors, immediate mode, the draw path.
+#include "core/engine.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "primitive/assembly.hpp"
+#include "vertex/vertex_processor.hpp"
+
+namespace fgl {
+namespace {
+
+thread_local Engine* tlsCurrent = nullptr;
+
+bool isValidPrimitive(GLenum mode) { return mode <= GL_POLYGON; }
+
+// Consecutive glBegin/glEnd blocks of these types are concatenated into one
+// draw, as the reference's vertex buffer does (it changes the quad split).
+bool canMerge(GLenum mode, int previousCount) {
+  switch (mode) {
+    case GL_POINTS: return true;
+    case GL_LINES: return previousCount % 2 == 0;
+    case GL_TRIANGLES: return previousCount % 3 == 0;
+    case GL_QUADS: return previousCount % 4 == 0;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+Engine* currentEngine() { return tlsCurrent; }
+void setCurrentEngine(Engine* engine) { tlsCurrent = engine; }
+
+Engine::Engine(const ContextOptions& options) : options_(options), mode_(options.mode.value_or(modeFromEnvironment())) {
+  fb_.hasDepth = options.depthBits > 0;
+  fb_.hasStencil = options.stencilBits > 0;
+  fb_.depthBits = fb_.hasDepth ? 24 : 0;
+  fb_.stencilBits = fb_.hasStencil ? 8 : 0;
+  if (options.width > 0 && options.height > 0)
+    attachColorBuffer(options.colorBuffer, options.width, options.height, options.rowLength, options.yUp);
+}
+
+void Engine::attachColorBuffer(void* buffer, int width, int height, int rowLength, bool yUp) {
+  flushVertices();
+  width = std::clamp(width, 0, kMaxViewportDim);
+  height = std::clamp(height, 0, kMaxViewportDim);
+  const bool resized = width != fb_.width || height != fb_.height;
+  fb_.width = width;
+  fb_.height = height;
+  fb_.colorRowLength = rowLength > 0 ? rowLength : width;
+  fb_.yUp = yUp;
+  if (buffer) {
+    fb_.color = static_cast<uint8_t*>(buffer);
+    fb_.ownedColor.clear();
+  } else {
+    fb_.ownedColor.assign(static_cast<size_t>(fb_.colorRowLength) * static_cast<size_t>(height) * 4, 0);
+    fb_.color = fb_.ownedColor.data();
+  }
+  if (resized || fb_.depthStencil.empty())
+    fb_.depthStencil.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0x00ffffffu);
+  markDirty();
+}
+
+void Engine::onMakeCurrent() {
+  if (!viewportInitialised_ && fb_.width > 0) {
+    // GL: the viewport and scissor box start as the window's size at first bind.
+    st_.viewport.width = fb_.width;
+    st_.viewport.height = fb_.height;
+    st_.scissor.width = fb_.width;
+    st_.scissor.height = fb_.height;
+    viewportInitialised_ = true;
+    markDirty();
+  }
+}
+
+void Engine::recordError(GLenum error) {
+  if (error_ == GL_NO_ERROR) error_ = error;
+}
+
+GLenum Engine::getError() {
+  if (rejectInsideBeginEnd()) return 0;
+  const GLenum e = error_;
+  error_ = GL_NO_ERROR;
+  return e;
+}
+
+bool Engine::rejectInsideBeginEnd() {
+  if (!inBeginEnd_) return false;
+  recordError(GL_INVALID_OPERATION);
+  return true;
+}
+
+std::string Engine::pipelineKey() { return validate().key.toString(); }
+
+const DerivedState& Engine::validate() {
+  if (!derivedValid_) {
+    computeDerivedState(st_, fb_, mode_, derived_);
+    derivedValid_ = true;
+  }
+  return derived_;
+}
+
+// ---------------------------------------------------------------- immediate mode
+
+void Engine::begin(GLenum mode) {
+  if (inBeginEnd_) {
+    recordError(GL_INVALID_OPERATION);
+    return;
+  }
+  if (!isValidPrimitive(mode)) {
+    recordError(GL_INVALID_ENUM);
+    return;
+  }
+  if (batchIndexed_) flushVertices();
+  inBeginEnd_ = true;
+  beginMode_ = mode;
+  beginStart_ = static_cast<int>(batch_.size());
+}
+
+void Engine::end() {
+  if (!inBeginEnd_) {
+    recordError(GL_INVALID_OPERATION);
+    return;
+  }
+  inBeginEnd_ = false;
+  GLenum mode = beginMode_;
+  const int count = static_cast<int>(batch_.size()) - beginStart_;
+  // The reference's prim conversions before merging.
+  if (mode == GL_LINE_STRIP && count == 2) mode = GL_LINES;
+  if ((mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN) && count == 3) mode = GL_TRIANGLES;
+  if (!prims_.empty()) {
+    Prim& last = prims_.back();
+    if (last.mode == mode && last.start + last.count == beginStart_ && canMerge(mode, last.count)) {
+      last.count += count;
+      updateColorMaterialFromCurrent();
+      return;
+    }
+  }
+  prims_.push_back(Prim{mode, beginStart_, count, false});
+  updateColorMaterialFromCurrent();
+}
+
+void Engine::emitVertex(const float pos[4]) {
+  RawVertex v;
+  std::memcpy(v.position, pos, sizeof(v.position));
+  std::memcpy(v.color, st_.current.color.data(), sizeof(v.color));
+  std::memcpy(v.secondaryColor, st_.current.secondaryColor.data(), sizeof(v.secondaryColor));
+  std::memcpy(v.normal, st_.current.normal.data(), sizeof(v.normal));
+  std::memcpy(v.texCoord, st_.current.texCoord.data(), sizeof(v.texCoord));
+  v.edgeFlag = st_.current.edgeFlag;
+  batch_.push_back(v);
+}
+
+void Engine::vertex(float x, float y, float z, float w) {
+  // Outside Begin/End a vertex has no effect (the spec leaves it undefined).
+  if (!inBeginEnd_) return;
+  const float p[4] = {x, y, z, w};
+  emitVertex(p);
+}
+
+void Engine::color(float r, float g, float b, float a) {
+  st_.current.color = {r, g, b, a};
+  if (!inBeginEnd_) updateColorMaterialFromCurrent();
+}
+
+void Engine::secondaryColor(float r, float g, float b) { st_.current.secondaryColor = {r, g, b, 1.0f}; }
+
+void Engine::normal(float x, float y, float z) { st_.current.normal = {x, y, z}; }
+
+void Engine::texCoord(float s, float t, float r, float q) { st_.current.texCoord = {s, t, r, q}; }
+
+void Engine::edgeFlag(bool flag) { st_.current.edgeFlag = flag; }
+
+void Engine::rect(float x1, float y1, float x2, float y2) {
+  if (rejectInsideBeginEnd()) return;
+  begin(GL_POLYGON);
+  vertex(x1, y1, 0, 1);
+  vertex(x2, y1, 0, 1);
+  vertex(x2, y2, 0, 1);
+  vertex(x1, y2, 0, 1);
+  end();
+}
+
+void Engine::updateColorMaterialFromCurrent() {
+  LightingState& ls = st_.lighting;
+  if (!ls.colorMaterialEnabled) return;
+  const Vec4& c = st_.current.color;
+  for (int face = 0; face < 2; ++face) {
+    if (face == 0 && ls.colorMaterialFace == GL_BACK) continue;
+    if (face == 1 && ls.colorMaterialFace == GL_FRONT) continue;
+    Material& m = ls.material[static_cast<size_t>(face)];
+    switch (ls.colorMaterialMode) {
+      case GL_AMBIENT: m.ambient = c; break;
+      case GL_DIFFUSE: m.diffuse = c; break;
+      case GL_SPECULAR: m.specular = c; break;
+      case GL_EMISSION: m.emission = c; break;
+      default: m.ambient = c; m.diffuse = c; break;
+    }
+  }
+  if (prims_.empty()) markDirty();
+}
+
+// ---------------------------------------------------------------- drawing
+
+void Engine::flushVertices() {
+  if (inBeginEnd_) return;  // only materials change inside Begin/End, handled by processPendingVertices
+  if (!prims_.empty()) drawBatch();
+  prims_.clear();
+  batch_.clear();
+  processedCount_ = 0;
+  batchIndexed_ = false;
+}
+
+void Engine::processPendingVertices() {
+  if (processedCount_ >= batch_.size()) return;
+  const DerivedState& d = validate();
+  processed_.resize(batch_.size());
+  processVertices(d, batch_.data() + processedCount_, static_cast<int>(batch_.size() - processedCount_),
+                  processed_.data() + processedCount_, scratch_);
+  processedCount_ = batch_.size();
+}
+
+void Engine::drawBatch() {
+  if (!fb_.valid()) return;
+  processPendingVertices();
+  const DerivedState& d = validate();
+  if (d.drawsNothing) return;
+  lineStipple_.pattern = st_.raster.lineStipplePattern;
+  lineStipple_.factor = st_.raster.lineStippleFactor;
+  PrimitiveAssembler assembler(d, fb_, lineStipple_);
+  for (const Prim& p : prims_) assembler.draw(p.mode, processed_.data() + p.start, p.count, p.indexed);
+}
+
+}  // namespace fgl

@@ -1,0 +1,182 @@
+// The GL state machine behind every entry point: state setters with the spec's
+// error rules, immediate-mode batching, and the draw path that runs the
+// pipeline stages on a validated snapshot (DerivedState).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <string>
+#include <vector>
+
+#include "core/derived_state.hpp"
+#include "fixedgl/context.hpp"
+#include "framebuffer/framebuffer.hpp"
+#include "state/gl_state.hpp"
+#include "vertex/vertex_types.hpp"
+
+namespace fgl {
+
+class Engine {
+ public:
+  explicit Engine(const ContextOptions& options);
+
+  // --- context plumbing ---
+  void attachColorBuffer(void* buffer, int width, int height, int rowLength, bool yUp);
+  void onMakeCurrent();
+  Framebuffer& framebuffer() { return fb_; }
+  Mode mode() const { return mode_; }
+  std::string pipelineKey();
+  GLState& state() { return st_; }  // tests only
+
+  // --- errors ---
+  void recordError(GLenum error);
+  GLenum getError();
+  bool insideBeginEnd() const { return inBeginEnd_; }
+  // Records GL_INVALID_OPERATION and returns true when called between Begin/End.
+  bool rejectInsideBeginEnd();
+
+  // --- immediate mode ---
+  void begin(GLenum mode);
+  void end();
+  void vertex(float x, float y, float z, float w);
+  void color(float r, float g, float b, float a);
+  void secondaryColor(float r, float g, float b);
+  void normal(float x, float y, float z);
+  void texCoord(float s, float t, float r, float q);
+  void edgeFlag(bool flag);
+  void rect(float x1, float y1, float x2, float y2);
+
+  // --- vertex arrays ---
+  void vertexPointer(GLint size, GLenum type, GLsizei stride, const void* ptr);
+  void normalPointer(GLenum type, GLsizei stride, const void* ptr);
+  void colorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr);
+  void texCoordPointer(GLint size, GLenum type, GLsizei stride, const void* ptr);
+  void edgeFlagPointer(GLsizei stride, const void* ptr);
+  void indexPointer(GLenum type, GLsizei stride, const void* ptr);
+  void interleavedArrays(GLenum format, GLsizei stride, const void* ptr);
+  void enableClientState(GLenum array, bool enable);
+  void arrayElement(GLint i);
+  void drawArrays(GLenum mode, GLint first, GLsizei count);
+  void drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices);
+  void getPointerv(GLenum pname, void** params);
+
+  // --- enables ---
+  void setEnabled(GLenum cap, bool enabled);
+  GLboolean isEnabled(GLenum cap);
+
+  // --- transform ---
+  void matrixMode(GLenum mode);
+  void loadIdentity();
+  void loadMatrix(const float m[16]);
+  void multMatrix(const float m[16]);
+  void translate(float x, float y, float z);
+  void rotate(float angle, float x, float y, float z);
+  void scale(float x, float y, float z);
+  void frustum(double l, double r, double b, double t, double n, double f);
+  void ortho(double l, double r, double b, double t, double n, double f);
+  void pushMatrix();
+  void popMatrix();
+  void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
+  void depthRange(double n, double f);
+  void clipPlane(GLenum plane, const double eq[4]);
+  void getClipPlane(GLenum plane, double eq[4]);
+
+  // --- lighting ---
+  void light(GLenum light, GLenum pname, const float* params, bool vectorCall);
+  void lightModel(GLenum pname, const float* params, bool vectorCall);
+  void material(GLenum face, GLenum pname, const float* params, bool vectorCall);
+  void colorMaterial(GLenum face, GLenum mode);
+  void shadeModel(GLenum mode);
+  void getLight(GLenum light, GLenum pname, float* params);
+  void getMaterial(GLenum face, GLenum pname, float* params);
+
+  // --- rasterisation ---
+  void cullFace(GLenum mode);
+  void frontFace(GLenum mode);
+  void polygonMode(GLenum face, GLenum mode);
+  void polygonOffset(float factor, float units);
+  void lineWidth(float width);
+  void lineStipple(GLint factor, GLushort pattern);
+  void pointSize(float size);
+  void hint(GLenum target, GLenum mode);
+
+  // --- fragments and framebuffer ---
+  void scissor(GLint x, GLint y, GLsizei w, GLsizei h);
+  void depthFunc(GLenum func);
+  void depthMask(bool flag);
+  void clearDepth(double depth);
+  void clearColor(float r, float g, float b, float a);
+  void clearStencil(GLint s);
+  void colorMask(bool r, bool g, bool b, bool a);
+  void alphaFunc(GLenum func, float ref);
+  void blendFunc(GLenum src, GLenum dst);
+  void stencilFunc(GLenum func, GLint ref, GLuint mask);
+  void stencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+  void stencilMask(GLuint mask);
+  void clear(GLbitfield mask);
+  void readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels);
+  void pixelStore(GLenum pname, GLint value);
+  void flush();
+  void finish();
+
+  // --- queries ---
+  void getBooleanv(GLenum pname, GLboolean* out);
+  void getIntegerv(GLenum pname, GLint* out);
+  void getFloatv(GLenum pname, GLfloat* out);
+  void getDoublev(GLenum pname, GLdouble* out);
+  const GLubyte* getString(GLenum name);
+
+  // Draws any buffered primitives (the reference's FLUSH_VERTICES). Every state
+  // change calls it first, so buffered vertices always see the state they were
+  // specified under.
+  void flushVertices();
+
+ private:
+  struct Prim {
+    GLenum mode;
+    int start, count;
+    bool indexed;  // came from glDrawElements (the reference splits quads differently)
+  };
+
+  void markDirty() { derivedValid_ = false; }
+  void beforeStateChange() {
+    flushVertices();
+    markDirty();
+  }
+  const DerivedState& validate();
+  MatrixStack& currentStack();
+  void matrixChanged();
+  void emitVertex(const float pos[4]);
+  void fetchArrayElement(int index, RawVertex& out) const;
+  bool validateDrawMode(GLenum mode);
+  void drawBatch();
+  void processPendingVertices();
+  void updateColorMaterialFromCurrent();
+
+  ContextOptions options_;
+  Mode mode_;
+  GLState st_;
+  Framebuffer fb_;
+  GLenum error_ = GL_NO_ERROR;
+  bool inBeginEnd_ = false;
+  GLenum beginMode_ = 0;
+  int beginStart_ = 0;
+  bool viewportInitialised_ = false;
+
+  std::vector<RawVertex> batch_;
+  std::vector<Prim> prims_;
+  bool batchIndexed_ = false;
+
+  DerivedState derived_;
+  bool derivedValid_ = false;
+  std::vector<ProcessedVertex> processed_;
+  size_t processedCount_ = 0;  // vertices of batch_ already lit (material changes inside Begin/End)
+  PipelineScratch scratch_;
+  raster::LineStipple lineStipple_;
+};
+
+// The calling thread's current engine (nullptr if none).
+Engine* currentEngine();
+void setCurrentEngine(Engine* engine);
+
+}  // namespace fgl

@@ -1,0 +1,272 @@
+// glGet*: every query answers from one table-like switch that yields typed
+// values; the four glGet entry points convert them by the spec's rules
+// (§6.1.2: colours and normalised values map to the full integer range, other
+// floats round to the nearest integer, booleans are value != 0).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/engine.hpp"
+#include "raster/triangle_setup.hpp"
+
+namespace fgl {
+namespace {
+
+enum class Kind { Int, Float, Bool, Enum, Normalized };
+
+struct Values {
+  Kind kind = Kind::Int;
+  int count = 0;
+  double v[16]{};
+  void set(Kind k, std::initializer_list<double> list) {
+    kind = k;
+    count = 0;
+    for (double x : list) v[count++] = x;
+  }
+  void setMatrix(const float* m) {
+    kind = Kind::Float;
+    count = 16;
+    for (int i = 0; i < 16; ++i) v[i] = m[i];
+  }
+};
+
+}  // namespace
+
+namespace {
+
+bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
+  using K = Kind;
+  const auto& t = st.transform;
+  const auto& ls = st.lighting;
+  const auto& rs = st.raster;
+  switch (pname) {
+    case GL_MATRIX_MODE: out.set(K::Enum, {double(t.matrixMode)}); return true;
+    case GL_MODELVIEW_MATRIX: out.setMatrix(st.transform.modelview.top().data()); return true;
+    case GL_PROJECTION_MATRIX: out.setMatrix(st.transform.projection.top().data()); return true;
+    case GL_TEXTURE_MATRIX: out.setMatrix(st.transform.texture.top().data()); return true;
+    case GL_MODELVIEW_STACK_DEPTH: out.set(K::Int, {double(t.modelview.entries.size())}); return true;
+    case GL_PROJECTION_STACK_DEPTH: out.set(K::Int, {double(t.projection.entries.size())}); return true;
+    case GL_TEXTURE_STACK_DEPTH: out.set(K::Int, {double(t.texture.entries.size())}); return true;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: out.set(K::Int, {double(kModelviewStackDepth)}); return true;
+    case GL_MAX_PROJECTION_STACK_DEPTH: out.set(K::Int, {double(kProjectionStackDepth)}); return true;
+    case GL_MAX_TEXTURE_STACK_DEPTH: out.set(K::Int, {double(kTextureStackDepth)}); return true;
+    case GL_VIEWPORT:
+      out.set(K::Int, {double(st.viewport.x), double(st.viewport.y), double(st.viewport.width), double(st.viewport.height)});
+      return true;
+    case GL_DEPTH_RANGE: out.set(K::Normalized, {st.viewport.nearVal, st.viewport.farVal}); return true;
+    case GL_MAX_VIEWPORT_DIMS: out.set(K::Int, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
+    case GL_NORMALIZE: out.set(K::Bool, {double(t.normalize)}); return true;
+    case GL_RESCALE_NORMAL: out.set(K::Bool, {double(t.rescaleNormal)}); return true;
+    case GL_MAX_CLIP_PLANES: out.set(K::Int, {double(kMaxClipPlanes)}); return true;
+    case GL_MAX_LIGHTS: out.set(K::Int, {double(kMaxLights)}); return true;
+    case GL_LIGHTING: out.set(K::Bool, {double(ls.enabled)}); return true;
+    case GL_LIGHT_MODEL_AMBIENT:
+      out.set(K::Normalized, {ls.modelAmbient[0], ls.modelAmbient[1], ls.modelAmbient[2], ls.modelAmbient[3]});
+      return true;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: out.set(K::Bool, {double(ls.localViewer)}); return true;
+    case GL_LIGHT_MODEL_TWO_SIDE: out.set(K::Bool, {double(ls.twoSide)}); return true;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: out.set(K::Enum, {double(ls.colorControl)}); return true;
+    case GL_COLOR_MATERIAL: out.set(K::Bool, {double(ls.colorMaterialEnabled)}); return true;
+    case GL_COLOR_MATERIAL_FACE: out.set(K::Enum, {double(ls.colorMaterialFace)}); return true;
+    case GL_COLOR_MATERIAL_PARAMETER: out.set(K::Enum, {double(ls.colorMaterialMode)}); return true;
+    case GL_SHADE_MODEL: out.set(K::Enum, {double(ls.shadeModel)}); return true;
+    case GL_CURRENT_COLOR: {
+      const auto& c = st.current.color;
+      out.set(K::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_CURRENT_NORMAL: {
+      const auto& n = st.current.normal;
+      out.set(K::Normalized, {n[0], n[1], n[2]});
+      return true;
+    }
+    case GL_CURRENT_TEXTURE_COORDS: {
+      const auto& c = st.current.texCoord;
+      out.set(K::Float, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_EDGE_FLAG: out.set(K::Bool, {double(st.current.edgeFlag)}); return true;
+    case GL_CULL_FACE: out.set(K::Bool, {double(rs.cullEnabled)}); return true;
+    case GL_CULL_FACE_MODE: out.set(K::Enum, {double(rs.cullFace)}); return true;
+    case GL_FRONT_FACE: out.set(K::Enum, {double(rs.frontFace)}); return true;
+    case GL_POLYGON_MODE: out.set(K::Enum, {double(rs.polygonModeFront), double(rs.polygonModeBack)}); return true;
+    case GL_POLYGON_OFFSET_FACTOR: out.set(K::Float, {rs.offsetFactor}); return true;
+    case GL_POLYGON_OFFSET_UNITS: out.set(K::Float, {rs.offsetUnits}); return true;
+    case GL_POLYGON_OFFSET_FILL: out.set(K::Bool, {double(rs.offsetFill)}); return true;
+    case GL_POLYGON_OFFSET_LINE: out.set(K::Bool, {double(rs.offsetLine)}); return true;
+    case GL_POLYGON_OFFSET_POINT: out.set(K::Bool, {double(rs.offsetPoint)}); return true;
+    case GL_LINE_WIDTH: out.set(K::Float, {rs.lineWidth}); return true;
+    case GL_LINE_WIDTH_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
+    case GL_LINE_WIDTH_GRANULARITY: out.set(K::Float, {0.125}); return true;
+    case GL_LINE_STIPPLE: out.set(K::Bool, {double(rs.lineStippleEnabled)}); return true;
+    case GL_LINE_STIPPLE_PATTERN: out.set(K::Int, {double(rs.lineStipplePattern)}); return true;
+    case GL_LINE_STIPPLE_REPEAT: out.set(K::Int, {double(rs.lineStippleFactor)}); return true;
+    case GL_LINE_SMOOTH: out.set(K::Bool, {double(rs.lineSmooth)}); return true;
+    case GL_POINT_SIZE: out.set(K::Float, {rs.pointSize}); return true;
+    case GL_POINT_SIZE_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
+    case GL_POINT_SIZE_GRANULARITY: out.set(K::Float, {0.125}); return true;
+    case GL_POINT_SMOOTH: out.set(K::Bool, {double(rs.pointSmooth)}); return true;
+    case GL_POLYGON_SMOOTH: out.set(K::Bool, {double(rs.polygonSmooth)}); return true;
+    case GL_SCISSOR_TEST: out.set(K::Bool, {double(st.scissor.enabled)}); return true;
+    case GL_SCISSOR_BOX:
+      out.set(K::Int, {double(st.scissor.x), double(st.scissor.y), double(st.scissor.width), double(st.scissor.height)});
+      return true;
+    case GL_DEPTH_TEST: out.set(K::Bool, {double(st.depth.testEnabled)}); return true;
+    case GL_DEPTH_FUNC: out.set(K::Enum, {double(st.depth.func)}); return true;
+    case GL_DEPTH_WRITEMASK: out.set(K::Bool, {double(st.depth.writeMask)}); return true;
+    case GL_DEPTH_CLEAR_VALUE: out.set(K::Normalized, {st.depth.clearValue}); return true;
+    case GL_ALPHA_TEST: out.set(K::Bool, {double(st.color.alphaTestEnabled)}); return true;
+    case GL_ALPHA_TEST_FUNC: out.set(K::Enum, {double(st.color.alphaFunc)}); return true;
+    case GL_ALPHA_TEST_REF: out.set(K::Normalized, {st.color.alphaRef}); return true;
+    case GL_BLEND: out.set(K::Bool, {double(st.color.blendEnabled)}); return true;
+    case GL_BLEND_SRC: out.set(K::Enum, {double(st.color.blendSrc)}); return true;
+    case GL_BLEND_DST: out.set(K::Enum, {double(st.color.blendDst)}); return true;
+    case GL_DITHER: out.set(K::Bool, {double(st.color.dither)}); return true;
+    case GL_COLOR_WRITEMASK: {
+      const auto& m = st.color.writeMask;
+      out.set(K::Bool, {double(m[0]), double(m[1]), double(m[2]), double(m[3])});
+      return true;
+    }
+    case GL_COLOR_CLEAR_VALUE: {
+      const auto& c = st.color.clearColor;
+      out.set(K::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_STENCIL_TEST: out.set(K::Bool, {double(st.stencil.testEnabled)}); return true;
+    case GL_STENCIL_FUNC: out.set(K::Enum, {double(st.stencil.func)}); return true;
+    case GL_STENCIL_REF: out.set(K::Int, {double(st.stencil.ref)}); return true;
+    case GL_STENCIL_VALUE_MASK: out.set(K::Int, {double(st.stencil.valueMask & 0xffu)}); return true;
+    case GL_STENCIL_WRITEMASK: out.set(K::Int, {double(st.stencil.writeMask & 0xffu)}); return true;
+    case GL_STENCIL_FAIL: out.set(K::Enum, {double(st.stencil.failOp)}); return true;
+    case GL_STENCIL_PASS_DEPTH_FAIL: out.set(K::Enum, {double(st.stencil.depthFailOp)}); return true;
+    case GL_STENCIL_PASS_DEPTH_PASS: out.set(K::Enum, {double(st.stencil.passOp)}); return true;
+    case GL_STENCIL_CLEAR_VALUE: out.set(K::Int, {double(st.stencil.clearValue)}); return true;
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: out.set(K::Int, {8}); return true;
+    case GL_DEPTH_BITS: out.set(K::Int, {double(fb.depthBits)}); return true;
+    case GL_STENCIL_BITS: out.set(K::Int, {double(fb.stencilBits)}); return true;
+    case GL_SUBPIXEL_BITS: out.set(K::Int, {double(raster::kSubpixelBits)}); return true;
+    case GL_RGBA_MODE: out.set(K::Bool, {1}); return true;
+    case GL_INDEX_MODE: out.set(K::Bool, {0}); return true;
+    case GL_DOUBLEBUFFER: out.set(K::Bool, {0}); return true;
+    case GL_STEREO: out.set(K::Bool, {0}); return true;
+    case GL_AUX_BUFFERS: out.set(K::Int, {0}); return true;
+    case GL_PACK_ALIGNMENT: out.set(K::Int, {double(st.pack.alignment)}); return true;
+    case GL_PACK_ROW_LENGTH: out.set(K::Int, {double(st.pack.rowLength)}); return true;
+    case GL_PACK_SKIP_ROWS: out.set(K::Int, {double(st.pack.skipRows)}); return true;
+    case GL_PACK_SKIP_PIXELS: out.set(K::Int, {double(st.pack.skipPixels)}); return true;
+    case GL_PACK_SWAP_BYTES: out.set(K::Bool, {double(st.pack.swapBytes)}); return true;
+    case GL_PACK_LSB_FIRST: out.set(K::Bool, {double(st.pack.lsbFirst)}); return true;
+    case GL_UNPACK_ALIGNMENT: out.set(K::Int, {double(st.unpack.alignment)}); return true;
+    case GL_UNPACK_ROW_LENGTH: out.set(K::Int, {double(st.unpack.rowLength)}); return true;
+    case GL_UNPACK_SKIP_ROWS: out.set(K::Int, {double(st.unpack.skipRows)}); return true;
+    case GL_UNPACK_SKIP_PIXELS: out.set(K::Int, {double(st.unpack.skipPixels)}); return true;
+    case GL_UNPACK_SWAP_BYTES: out.set(K::Bool, {double(st.unpack.swapBytes)}); return true;
+    case GL_UNPACK_LSB_FIRST: out.set(K::Bool, {double(st.unpack.lsbFirst)}); return true;
+    case GL_VERTEX_ARRAY: out.set(K::Bool, {double(st.arrays.vertex.enabled)}); return true;
+    case GL_VERTEX_ARRAY_SIZE: out.set(K::Int, {double(st.arrays.vertex.size)}); return true;
+    case GL_VERTEX_ARRAY_TYPE: out.set(K::Enum, {double(st.arrays.vertex.type)}); return true;
+    case GL_VERTEX_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.vertex.stride)}); return true;
+    case GL_NORMAL_ARRAY: out.set(K::Bool, {double(st.arrays.normal.enabled)}); return true;
+    case GL_NORMAL_ARRAY_TYPE: out.set(K::Enum, {double(st.arrays.normal.type)}); return true;
+    case GL_NORMAL_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.normal.stride)}); return true;
+    case GL_COLOR_ARRAY: out.set(K::Bool, {double(st.arrays.color.enabled)}); return true;
+    case GL_COLOR_ARRAY_SIZE: out.set(K::Int, {double(st.arrays.color.size)}); return true;
+    case GL_COLOR_ARRAY_TYPE: out.set(K::Enum, {double(st.arrays.color.type)}); return true;
+    case GL_COLOR_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.color.stride)}); return true;
+    case GL_TEXTURE_COORD_ARRAY: out.set(K::Bool, {double(st.arrays.texCoord.enabled)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_SIZE: out.set(K::Int, {double(st.arrays.texCoord.size)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_TYPE: out.set(K::Enum, {double(st.arrays.texCoord.type)}); return true;
+    case GL_TEXTURE_COORD_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.texCoord.stride)}); return true;
+    case GL_EDGE_FLAG_ARRAY: out.set(K::Bool, {double(st.arrays.edgeFlag.enabled)}); return true;
+    case GL_EDGE_FLAG_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.edgeFlag.stride)}); return true;
+    case GL_PERSPECTIVE_CORRECTION_HINT: out.set(K::Enum, {double(st.hints.perspectiveCorrection)}); return true;
+    case GL_POINT_SMOOTH_HINT: out.set(K::Enum, {double(st.hints.pointSmooth)}); return true;
+    case GL_LINE_SMOOTH_HINT: out.set(K::Enum, {double(st.hints.lineSmooth)}); return true;
+    case GL_POLYGON_SMOOTH_HINT: out.set(K::Enum, {double(st.hints.polygonSmooth)}); return true;
+    case GL_FOG_HINT: out.set(K::Enum, {double(st.hints.fog)}); return true;
+    default: break;
+  }
+  if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
+    out.set(K::Bool, {double(ls.lights[pname - GL_LIGHT0].enabled)});
+    return true;
+  }
+  if (pname >= GL_CLIP_PLANE0 && pname < GL_CLIP_PLANE0 + kMaxClipPlanes) {
+    out.set(K::Bool, {double((t.clipPlanesEnabled >> (pname - GL_CLIP_PLANE0)) & 1u)});
+    return true;
+  }
+  return false;
+}
+
+// Float to integer as glGetIntegerv converts normalised values (§6.1.2).
+GLint normalizedToInt(double x) {
+  const double v = std::clamp(x, -1.0, 1.0);
+  return static_cast<GLint>(std::llround(((v * 4294967295.0) - 1.0) / 2.0));
+}
+
+}  // namespace
+
+void Engine::getBooleanv(GLenum pname, GLboolean* out) {
+  if (rejectInsideBeginEnd() || !out) return;
+  Values v;
+  if (!queryState(st_, fb_, pname, v)) {
+    recordError(GL_INVALID_ENUM);
+    return;
+  }
+  for (int i = 0; i < v.count; ++i) out[i] = v.v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+void Engine::getIntegerv(GLenum pname, GLint* out) {
+  if (rejectInsideBeginEnd() || !out) return;
+  Values v;
+  if (!queryState(st_, fb_, pname, v)) {
+    recordError(GL_INVALID_ENUM);
+    return;
+  }
+  for (int i = 0; i < v.count; ++i) {
+    switch (v.kind) {
+      case Kind::Normalized: out[i] = normalizedToInt(v.v[i]); break;
+      case Kind::Bool: out[i] = v.v[i] != 0.0 ? 1 : 0; break;
+      default: {
+        const double r = std::nearbyint(v.v[i]);
+        out[i] = static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
+      }
+    }
+  }
+}
+
+void Engine::getFloatv(GLenum pname, GLfloat* out) {
+  if (rejectInsideBeginEnd() || !out) return;
+  Values v;
+  if (!queryState(st_, fb_, pname, v)) {
+    recordError(GL_INVALID_ENUM);
+    return;
+  }
+  for (int i = 0; i < v.count; ++i) out[i] = static_cast<GLfloat>(v.v[i]);
+}
+
+void Engine::getDoublev(GLenum pname, GLdouble* out) {
+  if (rejectInsideBeginEnd() || !out) return;
+  Values v;
+  if (!queryState(st_, fb_, pname, v)) {
+    recordError(GL_INVALID_ENUM);
+    return;
+  }
+  for (int i = 0; i < v.count; ++i) out[i] = v.v[i];
+}
+
+const GLubyte* Engine::getString(GLenum name) {
+  if (rejectInsideBeginEnd()) return nullptr;
+  static const char* kVendor = "fixedgl";
+  static const char* kRenderer = "fixedgl (software GL 1.x fixed function)";
+  static const char* kVersion = "1.3 fixedgl 0.1";
+  static const char* kExtensions = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+  switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte*>(kVendor);
+    case GL_RENDERER: return reinterpret_cast<const GLubyte*>(kRenderer);
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>(kVersion);
+    case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>(kExtensions);
+    default: recordError(GL_INVALID_ENUM); return nullptr;
+  }
+}
+
+}  // namespace fgl

@@ -1,0 +1,72 @@
+// The per-fragment operations' validated snapshot, and the ops themselves in
+// the reference's arithmetic: colour sum and saturate in float, RNE to unorm8,
+// depth as RNE(z * (2^24 - 1)) compared as integers, blending in unorm8 with
+// llvmpipe's normalised multiply.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+
+namespace fgl {
+
+struct FragmentState {
+  bool depthTest = false;
+  GLenum depthFunc = GL_LESS;
+  bool depthWrite = true;
+  bool alphaTest = false;
+  GLenum alphaFunc = GL_ALWAYS;
+  float alphaRef = 0;
+  bool blend = false;
+  GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
+  uint32_t colorWriteMask = 0xffffffffu;  // byte mask over RGBA8
+  bool colorSum = false;                  // add the secondary colour (separate specular)
+  // Drawable region in the Y-down pixel space: framebuffer ∩ scissor, inclusive.
+  int xmin = 0, ymin = 0, xmax = -1, ymax = -1;
+  bool drawsNothing() const { return xmax < xmin || ymax < ymin; }
+};
+
+inline bool compareDepth(GLenum func, uint32_t fragment, uint32_t stored) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return fragment < stored;
+    case GL_EQUAL: return fragment == stored;
+    case GL_LEQUAL: return fragment <= stored;
+    case GL_GREATER: return fragment > stored;
+    case GL_NOTEQUAL: return fragment != stored;
+    case GL_GEQUAL: return fragment >= stored;
+    default: return true;  // GL_ALWAYS
+  }
+}
+
+inline bool compareAlpha(GLenum func, float a, float ref) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < ref;
+    case GL_EQUAL: return a == ref;
+    case GL_LEQUAL: return a <= ref;
+    case GL_GREATER: return a > ref;
+    case GL_NOTEQUAL: return a != ref;
+    case GL_GEQUAL: return a >= ref;
+    default: return true;
+  }
+}
+
+// Depth as the reference stores it: clamp to [0, 1], then RNE(z * 16777215.0f).
+inline uint32_t depthToZ24(float z) {
+  z = (z > 0.0f) ? z : 0.0f;  // NaN -> 0
+  z = (z < 1.0f) ? z : 1.0f;
+  return static_cast<uint32_t>(static_cast<int32_t>(__builtin_nearbyintf(z * 16777215.0f)));
+}
+
+// llvmpipe's unorm8 multiply: (ab + (ab >> 8) + 128) >> 8, ab = a * b.
+inline uint32_t mulUnorm8(uint32_t a, uint32_t b) {
+  uint32_t ab = a * b;
+  ab += ab >> 8;
+  ab += 0x80;
+  return ab >> 8;
+}
+
+void blendPixel(const FragmentState& fs, const uint8_t src[4], uint8_t dst[4]);
+
+}  // namespace fgl

@@ -1,0 +1,142 @@
+#include "raster/shade.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "lighting/reference_math.hpp"
+
+namespace fgl::raster {
+namespace {
+
+enum ShadeFlag : int {
+  kDepthTest = 1 << 0,
+  kBlend = 1 << 1,
+  kAlphaTest = 1 << 2,
+  kColorSum = 1 << 3,
+  kPerspective = 1 << 4,
+  kShadeFlagCount = 1 << 5,
+};
+constexpr int kRuntime = -1;
+
+int flagsFor(const RasterPrim& p, const FragmentState& fs) {
+  int f = 0;
+  if (fs.depthTest) f |= kDepthTest;
+  if (fs.blend) f |= kBlend;
+  if (fs.alphaTest) f |= kAlphaTest;
+  if (fs.colorSum) f |= kColorSum;
+  if (p.perspectiveMask != 0) f |= kPerspective;
+  return f;
+}
+
+inline float evalPlane(const Plane& p, float fx, float fy) { return std::fma(p.dady, fy, std::fma(p.dadx, fx, p.a0)); }
+
+template <int Flags>
+void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& fb) {
+  const int flags = (Flags == kRuntime) ? flagsFor(prim, fs) : Flags;
+  const bool depthTest = flags & kDepthTest;
+  const bool blend = flags & kBlend;
+  const bool alphaTest = flags & kAlphaTest;
+  const bool colorSum = flags & kColorSum;
+  const bool perspective = flags & kPerspective;
+
+  const int x0 = std::max(prim.xmin, fs.xmin), x1 = std::min(prim.xmax, fs.xmax);
+  const int y0 = std::max(prim.ymin, fs.ymin), y1 = std::min(prim.ymax, fs.ymax);
+  if (x0 > x1 || y0 > y1) return;
+  const int numEdges = prim.numEdges;
+  // Only the colour varyings reach the framebuffer in this engine so far.
+  const int numColor = colorSum ? 8 : 4;
+  const uint32_t writeMask = fs.colorWriteMask;
+
+  for (int py = y0; py <= y1; ++py) {
+    const int glRow = fb.height - 1 - py;
+    const float fy = static_cast<float>(py);
+    for (int px = x0; px <= x1; ++px) {
+      bool covered = true;
+      for (int e = 0; e < numEdges; ++e)
+        if (prim.edges[static_cast<size_t>(e)].at(px, py) <= 0) {
+          covered = false;
+          break;
+        }
+      if (!covered) continue;
+      const float fx = static_cast<float>(px);
+
+      float var[8];
+      if (perspective) {
+        const float w = evalPlane(prim.w, fx, fy);
+        const float oow = 1.0f / w;
+        for (int k = 0; k < numColor; ++k) {
+          float a = evalPlane(prim.planes[static_cast<size_t>(k)], fx, fy);
+          if (prim.perspectiveMask & (1u << k)) a = a * oow;
+          var[k] = a;
+        }
+      } else {
+        for (int k = 0; k < numColor; ++k) var[k] = evalPlane(prim.planes[static_cast<size_t>(k)], fx, fy);
+      }
+      float color[4] = {var[0], var[1], var[2], var[3]};
+      if (colorSum)
+        for (int c = 0; c < 3; ++c) color[c] = color[c] + var[kColor1 + c];
+
+      if (alphaTest) {
+        const float a = std::clamp(color[3], 0.0f, 1.0f);
+        if (!compareAlpha(fs.alphaFunc, std::isnan(color[3]) ? 0.0f : a, fs.alphaRef)) continue;
+      }
+
+      if (depthTest) {
+        const float z = evalPlane(prim.z, fx, fy) + prim.zOffset;
+        const uint32_t z24 = depthToZ24(z);
+        uint32_t* dz = fb.depthAt(px, glRow);
+        const uint32_t stored = *dz & 0x00ffffffu;
+        if (!compareDepth(fs.depthFunc, z24, stored)) continue;
+        if (fs.depthWrite) *dz = (*dz & 0xff000000u) | z24;
+      }
+
+      uint8_t src[4];
+      for (int c = 0; c < 4; ++c) src[c] = refmath::floatToUnorm8(color[c]);
+      uint8_t* dst = fb.colorAt(px, glRow);
+      if (blend) {
+        uint8_t blended[4] = {dst[0], dst[1], dst[2], dst[3]};
+        blendPixel(fs, src, blended);
+        std::memcpy(src, blended, 4);
+      }
+      if (writeMask == 0xffffffffu) {
+        std::memcpy(dst, src, 4);
+      } else {
+        uint32_t d, s;
+        std::memcpy(&d, dst, 4);
+        std::memcpy(&s, src, 4);
+        d = (d & ~writeMask) | (s & writeMask);
+        std::memcpy(dst, &d, 4);
+      }
+    }
+  }
+}
+
+using ShadeFn = void (*)(const RasterPrim&, const FragmentState&, Framebuffer&);
+
+template <int... I>
+constexpr std::array<ShadeFn, sizeof...(I)> makeTable(std::integer_sequence<int, I...>) {
+  return {&shadeKernel<I>...};
+}
+constexpr auto kShadeKernels = makeTable(std::make_integer_sequence<int, kShadeFlagCount>{});
+
+}  // namespace
+
+void shadePrimitive(const RasterPrim& prim, const FragmentState& fs, Framebuffer& fb, bool useSpecialised) {
+  if (useSpecialised)
+    kShadeKernels[static_cast<size_t>(flagsFor(prim, fs))](prim, fs, fb);
+  else
+    shadeKernel<kRuntime>(prim, fs, fb);
+}
+
+std::string describeFragmentKernel(const FragmentState& fs) {
+  std::string s;
+  s += fs.depthTest ? "depth" : "nodepth";
+  if (fs.alphaTest) s += "+alpha";
+  if (fs.blend) s += "+blend";
+  if (fs.colorSum) s += "+colorsum";
+  return s;
+}
+
+}  // namespace fgl::raster

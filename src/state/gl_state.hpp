@@ -1,0 +1,190 @@
+// GL 1.x state, one plain struct per GL state group, with the spec's initial
+// values written in the initialisers. Setters live in the Engine (core/), which
+// validates arguments, records errors and marks dirty bits; nothing here has
+// behaviour beyond defaults.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "transform/matrix.hpp"
+
+namespace fgl {
+
+using Vec4 = std::array<float, 4>;
+using Vec3 = std::array<float, 3>;
+
+inline constexpr int kMaxLights = 8;
+inline constexpr int kMaxClipPlanes = 6;
+inline constexpr int kModelviewStackDepth = 32;
+inline constexpr int kProjectionStackDepth = 32;
+inline constexpr int kTextureStackDepth = 10;
+inline constexpr int kMaxViewportDim = 16384;
+
+struct MatrixStack {
+  std::vector<Matrix> entries;
+  int maxDepth;
+  explicit MatrixStack(int depth) : entries(1), maxDepth(depth) { entries.reserve(static_cast<size_t>(depth)); }
+  Matrix& top() { return entries.back(); }
+  const Matrix& top() const { return entries.back(); }
+};
+
+struct TransformState {
+  GLenum matrixMode = GL_MODELVIEW;
+  MatrixStack modelview{kModelviewStackDepth};
+  MatrixStack projection{kProjectionStackDepth};
+  MatrixStack texture{kTextureStackDepth};
+  bool normalize = false;
+  bool rescaleNormal = false;
+  std::array<std::array<float, 4>, kMaxClipPlanes> eyeClipPlanes{};  // stored in eye space at glClipPlane time
+  uint32_t clipPlanesEnabled = 0;
+};
+
+struct ViewportState {
+  int x = 0, y = 0, width = 0, height = 0;  // set to the drawable size at first MakeCurrent
+  double nearVal = 0.0, farVal = 1.0;
+};
+
+struct Light {
+  Vec4 ambient{0, 0, 0, 1};
+  Vec4 diffuse{0, 0, 0, 1};   // light 0: (1,1,1,1)
+  Vec4 specular{0, 0, 0, 1};  // light 0: (1,1,1,1)
+  Vec4 eyePosition{0, 0, 1, 0};      // transformed by the modelview at glLight time
+  Vec3 eyeSpotDirection{0, 0, -1};   // likewise (upper 3x3)
+  float spotExponent = 0;
+  float spotCutoff = 180;
+  float cosCutoff = -1;  // cosf(cutoff) clamped to >= 0 as the reference keeps it
+  float constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
+  bool enabled = false;
+};
+
+struct Material {
+  Vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+  Vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+  Vec4 specular{0, 0, 0, 1};
+  Vec4 emission{0, 0, 0, 1};
+  float shininess = 0;
+};
+
+struct LightingState {
+  bool enabled = false;
+  std::array<Light, kMaxLights> lights{};
+  Vec4 modelAmbient{0.2f, 0.2f, 0.2f, 1};
+  bool localViewer = false;
+  bool twoSide = false;
+  GLenum colorControl = GL_SINGLE_COLOR;
+  std::array<Material, 2> material{};  // [0] front, [1] back
+  bool colorMaterialEnabled = false;
+  GLenum colorMaterialFace = GL_FRONT_AND_BACK;
+  GLenum colorMaterialMode = GL_AMBIENT_AND_DIFFUSE;
+  GLenum shadeModel = GL_SMOOTH;
+  LightingState() {
+    lights[0].diffuse = {1, 1, 1, 1};
+    lights[0].specular = {1, 1, 1, 1};
+  }
+};
+
+struct CurrentAttribs {
+  Vec4 color{1, 1, 1, 1};
+  Vec4 secondaryColor{0, 0, 0, 1};
+  Vec3 normal{0, 0, 1};
+  Vec4 texCoord{0, 0, 0, 1};
+  bool edgeFlag = true;
+};
+
+struct RasterState {
+  bool cullEnabled = false;
+  GLenum cullFace = GL_BACK;
+  GLenum frontFace = GL_CCW;
+  GLenum polygonModeFront = GL_FILL, polygonModeBack = GL_FILL;
+  float offsetFactor = 0, offsetUnits = 0;
+  bool offsetFill = false, offsetLine = false, offsetPoint = false;
+  float lineWidth = 1;
+  bool lineStippleEnabled = false;
+  int lineStippleFactor = 1;
+  uint16_t lineStipplePattern = 0xffff;
+  float pointSize = 1;
+  bool lineSmooth = false, pointSmooth = false, polygonSmooth = false;
+};
+
+struct ScissorState {
+  bool enabled = false;
+  int x = 0, y = 0, width = 0, height = 0;  // set to the drawable size at first MakeCurrent
+};
+
+struct DepthState {
+  bool testEnabled = false;
+  GLenum func = GL_LESS;
+  bool writeMask = true;
+  double clearValue = 1.0;
+};
+
+struct ColorState {
+  bool alphaTestEnabled = false;
+  GLenum alphaFunc = GL_ALWAYS;
+  float alphaRef = 0;
+  bool blendEnabled = false;
+  GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
+  std::array<bool, 4> writeMask{true, true, true, true};
+  Vec4 clearColor{0, 0, 0, 0};
+  bool dither = true;
+};
+
+struct StencilState {
+  bool testEnabled = false;
+  GLenum func = GL_ALWAYS;
+  int ref = 0;
+  uint32_t valueMask = 0xffffffffu, writeMask = 0xffffffffu;
+  GLenum failOp = GL_KEEP, depthFailOp = GL_KEEP, passOp = GL_KEEP;
+  int clearValue = 0;
+};
+
+struct PixelStoreModes {
+  int rowLength = 0, skipRows = 0, skipPixels = 0, alignment = 4;
+  bool swapBytes = false, lsbFirst = false;
+  int imageHeight = 0, skipImages = 0;
+};
+
+struct ClientArray {
+  bool enabled = false;
+  int size = 4;
+  GLenum type = GL_FLOAT;
+  int stride = 0;
+  const void* pointer = nullptr;
+};
+
+struct ClientArrays {
+  ClientArray vertex{false, 4, GL_FLOAT, 0, nullptr};
+  ClientArray normal{false, 3, GL_FLOAT, 0, nullptr};
+  ClientArray color{false, 4, GL_FLOAT, 0, nullptr};
+  ClientArray texCoord{false, 4, GL_FLOAT, 0, nullptr};
+  ClientArray edgeFlag{false, 1, GL_BOOL, 0, nullptr};
+  ClientArray index{false, 1, GL_FLOAT, 0, nullptr};
+};
+
+struct HintState {
+  GLenum perspectiveCorrection = GL_DONT_CARE, pointSmooth = GL_DONT_CARE, lineSmooth = GL_DONT_CARE,
+         polygonSmooth = GL_DONT_CARE, fog = GL_DONT_CARE;
+};
+
+// All of GL 1.x state that the engine keeps, grouped as the spec groups it.
+struct GLState {
+  TransformState transform;
+  ViewportState viewport;
+  LightingState lighting;
+  CurrentAttribs current;
+  RasterState raster;
+  ScissorState scissor;
+  DepthState depth;
+  ColorState color;
+  StencilState stencil;
+  PixelStoreModes pack, unpack;
+  ClientArrays arrays;
+  HintState hints;
+  bool clampVertexColor = true;  // reference default (GL_CLAMP_VERTEX_COLOR)
+};
+
+}  // namespace fgl

@@ -1,0 +1,112 @@
+#include "vertex/vertex_processor.hpp"
+
+#include <cstring>
+
+#include "lighting/reference_math.hpp"
+
+namespace fgl {
+namespace {
+
+// The generated vertex program's matrix transform: one MUL, then three MADs,
+// each rounded (x*M[j] + y*M[4+j]) + z*M[8+j] + w*M[12+j].
+inline void transformByColumns(const float* m, const float p[4], float out[4]) {
+  for (int j = 0; j < 4; ++j) out[j] = ((p[0] * m[j] + p[1] * m[4 + j]) + p[2] * m[8 + j]) + p[3] * m[12 + j];
+}
+
+void lightVertices(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out,
+                   PipelineScratch& s, bool useSpecialised) {
+  const size_t n = static_cast<size_t>(count);
+  s.normals.resize(n * 3);
+  s.acc.resize(n * 16);
+  if (d.needEyePosition) s.eye.resize(n * 4);
+  const bool needColors = (d.lightingUniforms.colorMaterial[0] | d.lightingUniforms.colorMaterial[1]) != 0;
+  if (needColors) s.colors.resize(n * 4);
+
+  auto* normals = reinterpret_cast<float(*)[3]>(s.normals.data());
+  auto* eye = reinterpret_cast<float(*)[4]>(s.eye.data());
+  auto* colors = reinterpret_cast<float(*)[4]>(s.colors.data());
+  for (int v = 0; v < count; ++v) {
+    const RawVertex& r = in[v];
+    if (d.needEyePosition) transformByColumns(d.modelview, r.position, eye[v]);
+    if (needColors) std::memcpy(colors[v], r.color, sizeof(float) * 4);
+    float nrm[3] = {r.normal[0], r.normal[1], r.normal[2]};
+    if (d.transformNormals) {
+      const float* inv = d.modelviewInverse;
+      float t[3];
+      for (int i = 0; i < 3; ++i) t[i] = refmath::dot3s(nrm, inv + 4 * i);
+      std::memcpy(nrm, t, sizeof(t));
+    }
+    if (d.normalize) {
+      const float len = refmath::rsq(refmath::dot3s(nrm, nrm));
+      for (float& c : nrm) c = c * len;
+    } else if (d.scaleNormals) {
+      for (float& c : nrm) c = c * d.normalScale;
+    }
+    std::memcpy(normals[v], nrm, sizeof(nrm));
+  }
+
+  auto* acc = reinterpret_cast<float(*)[4]>(s.acc.data());
+  LightingBatch b;
+  b.count = count;
+  b.normal = normals;
+  b.eye = d.needEyePosition ? eye : nullptr;
+  b.color = needColors ? colors : nullptr;
+  // Four planar accumulator arrays: front primary/secondary, back primary/secondary.
+  float (*front0)[4] = acc;
+  float (*front1)[4] = acc + n;
+  float (*back0)[4] = acc + 2 * n;
+  float (*back1)[4] = acc + 3 * n;
+  b.front0 = front0;
+  b.front1 = front1;
+  b.back0 = back0;
+  b.back1 = back1;
+  lightBatch(d.lightingUniforms, b, useSpecialised);
+
+  const bool separate = d.lightingUniforms.separateSpecular;
+  const bool twoSide = d.lightingUniforms.twoSide;
+  for (int v = 0; v < count; ++v) {
+    ProcessedVertex& o = out[v];
+    std::memcpy(o.front[0], front0[v], sizeof(float) * 4);
+    if (separate) std::memcpy(o.front[1], front1[v], sizeof(float) * 4);
+    if (twoSide) {
+      std::memcpy(o.back[0], back0[v], sizeof(float) * 4);
+      if (separate) std::memcpy(o.back[1], back1[v], sizeof(float) * 4);
+    }
+  }
+}
+
+}  // namespace
+
+void processVertices(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out,
+                     PipelineScratch& scratch, bool useSpecialised) {
+  for (int v = 0; v < count; ++v) {
+    const RawVertex& r = in[v];
+    ProcessedVertex& o = out[v];
+    transformByColumns(d.mvp, r.position, o.clip);
+    o.clipMask = computeClipMask(o.clip, d.userPlanes, d.userPlaneMask);
+    d.viewport.applyFused(o.clip, o.window);
+    std::memcpy(o.texCoord, r.texCoord, sizeof(o.texCoord));
+    o.edgeFlag = r.edgeFlag;
+    if (!d.lighting) {
+      std::memcpy(o.front[0], r.color, sizeof(float) * 4);
+      std::memcpy(o.front[1], r.secondaryColor, sizeof(float) * 4);
+    } else {
+      o.front[1][0] = o.front[1][1] = o.front[1][2] = 0.0f;
+      o.front[1][3] = 1.0f;
+    }
+    std::memcpy(o.back, o.front, sizeof(o.back));
+  }
+  if (d.lighting) lightVertices(d, in, count, out, scratch, useSpecialised);
+  if (d.clampVertexColor) {
+    for (int v = 0; v < count; ++v) {
+      ProcessedVertex& o = out[v];
+      for (int s = 0; s < 2; ++s)
+        for (int c = 0; c < 4; ++c) {
+          o.front[s][c] = refmath::clampVertexColor(o.front[s][c]);
+          o.back[s][c] = refmath::clampVertexColor(o.back[s][c]);
+        }
+    }
+  }
+}
+
+}  // namespace fgl

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# White-box unit tests of the engine's stages.
+file(GLOB FIXEDGL_ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/engine_*_test.cpp)
+if(FIXEDGL_ENGINE_TESTS)
+  add_executable(fixedgl_unit_tests ${FIXEDGL_ENGINE_TESTS})
+  target_link_libraries(fixedgl_unit_tests PRIVATE fixedgl_internal GTest::gtest_main)
+  gtest_discover_tests(fixedgl_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
+
+# Tests that compare a stage with the real Mesa: they link the system OSMesa and
+# fixedgl's stage sources directly, never fixedgl's own gl* exports.
+find_library(SYSTEM_OSMESA NAMES OSMesa PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(SYSTEM_OSMESA)
+  add_executable(matrix_test unit/matrix_test.cpp ${PROJECT_SOURCE_DIR}/src/transform/matrix.cpp)
+  target_include_directories(matrix_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(matrix_test PRIVATE GTest::gtest_main ${SYSTEM_OSMESA})
+  gtest_discover_tests(matrix_test PROPERTIES LABELS "unit;mesa" DISCOVERY_TIMEOUT 60)
+
+  add_executable(line_point_test unit/line_point_test.cpp
+    ${PROJECT_SOURCE_DIR}/src/raster/line_setup.cpp ${PROJECT_SOURCE_DIR}/src/raster/point_setup.cpp)
+  target_include_directories(line_point_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_link_libraries(line_point_test PRIVATE GTest::gtest_main ${SYSTEM_OSMESA})
+  gtest_discover_tests(line_point_test PROPERTIES LABELS "unit;mesa" DISCOVERY_TIMEOUT 60)
+endif()
