@@ -24,3 +24,14 @@ if(SYSTEM_OSMESA)
   target_link_libraries(line_point_test PRIVATE GTest::gtest_main ${SYSTEM_OSMESA})
   gtest_discover_tests(line_point_test PROPERTIES LABELS "unit;mesa" DISCOVERY_TIMEOUT 60)
 endif()
+
+# fixedgl against the real Mesa in one process (both libOSMesa dlopen'ed RTLD_LOCAL).
+if(SYSTEM_OSMESA)
+  add_executable(differential_test differential/differential_test.cpp differential/gl_api.cpp)
+  target_compile_definitions(differential_test PRIVATE
+    FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"
+    MESA_OSMESA_PATH="/usr/lib/x86_64-linux-gnu/libOSMesa.so.8")
+  target_link_libraries(differential_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
+  add_dependencies(differential_test fixedgl_osmesa)
+  gtest_discover_tests(differential_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
+endif()

@@ -27,6 +27,7 @@ uint32_t computeClipMask(const float clip[4], const std::array<std::array<float,
 struct ClipTriangle {
   const ProcessedVertex* v[3];
   bool edge[3];  // edge i runs from v[i] to v[(i+1)%3] and is a boundary edge of the original polygon
+  bool resetStipple = false;  // first triangle of its primitive (restarts the line stipple of unfilled edges)
 };
 
 class Clipper {
@@ -159,6 +160,7 @@ void Clipper::clipTriangle(const ProcessedVertex& a, const ProcessedVertex& b, c
     t.edge[0] = inEdge[i - 1];
     t.edge[1] = (i == n - 1) ? inEdge[i] : false;
     t.edge[2] = (i == 2) ? inEdge[0] : false;
+    t.resetStipple = (i == 2);
     emit(t);
   }
 }

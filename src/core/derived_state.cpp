@@ -230,6 +230,7 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   fs.alphaTest = st.color.alphaTestEnabled;
   fs.alphaFunc = st.color.alphaFunc;
   fs.alphaRef = st.color.alphaRef;
+  fs.alphaRef8 = refmath::floatToUnorm8(st.color.alphaRef);
   fs.blend = st.color.blendEnabled && !(st.color.blendSrc == GL_ONE && st.color.blendDst == GL_ZERO);
   fs.blendSrc = st.color.blendSrc;
   fs.blendDst = st.color.blendDst;
@@ -255,9 +256,15 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   d.line = raster::LineState{};
   d.line.width = rs.lineWidth;
   d.line.flatShade = d.flatShade;
+  d.line.flatMask = 0;
   d.line.numVaryings = d.numVaryings;
-  d.line.perspectiveMask = d.flatShade ? 0u : d.perspectiveMask;
+  d.line.perspectiveMask = d.perspectiveMask;
   d.lineStipple = rs.lineStippleEnabled;
+  d.unfilled = d.polygonModeFront != GL_FILL || d.polygonModeBack != GL_FILL;
+  d.offsetAny = rs.offsetFill || rs.offsetLine || rs.offsetPoint;
+  d.drawModuleTwoSideOffset = d.unfilled || rs.pointSmooth || rs.lineSmooth || rs.lineStippleEnabled;
+  d.trianglesNeedPipeline = d.unfilled || (d.drawModuleTwoSideOffset && (d.offsetAny || d.twoSideColors));
+  d.linesNeedPipeline = rs.lineStippleEnabled;
   d.point = raster::PointState{};
   d.point.size = rs.pointSize;
   d.point.numVaryings = d.numVaryings;

@@ -68,6 +68,14 @@ struct DerivedState {
   float offsetFactor = 0, offsetUnits = 0;
   raster::LineState line;
   bool lineStipple = false;
+  bool unfilled = false;          // a polygon mode other than GL_FILL
+  // llvmpipe hands unfilled polygons, smooth lines/points and stipple to the
+  // draw module, and then lets that module (not its own setup) do two-sided
+  // colour selection and polygon offset, with the float determinant.
+  bool drawModuleTwoSideOffset = false;
+  bool trianglesNeedPipeline = false;  // even when nothing is clipped
+  bool linesNeedPipeline = false;
+  bool offsetAny = false;
   raster::PointState point;
   int numVaryings = 4;
   uint32_t perspectiveMask = 0;

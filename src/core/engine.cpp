@@ -112,6 +112,8 @@ void Engine::begin(GLenum mode) {
     return;
   }
   if (batchIndexed_) flushVertices();
+  // Attributes set since the last flush but before any vertex are current values, not per-vertex data.
+  if (!formatHasPosition_) formatHasColor_ = false;
   inBeginEnd_ = true;
   beginMode_ = mode;
   beginStart_ = static_cast<int>(batch_.size());
@@ -155,10 +157,16 @@ void Engine::vertex(float x, float y, float z, float w) {
   // Outside Begin/End a vertex has no effect (the spec leaves it undefined).
   if (!inBeginEnd_) return;
   const float p[4] = {x, y, z, w};
+  formatHasPosition_ = true;
   emitVertex(p);
 }
 
 void Engine::color(float r, float g, float b, float a) {
+  if (!formatHasColor_) {
+    // Adding colour to the vertex format draws what was buffered without it first.
+    if (!inBeginEnd_ && !prims_.empty()) flushVerticesKeepFormat();
+    formatHasColor_ = true;
+  }
   st_.current.color = {r, g, b, a};
   if (!inBeginEnd_) updateColorMaterialFromCurrent();
 }
@@ -204,6 +212,12 @@ void Engine::updateColorMaterialFromCurrent() {
 
 void Engine::flushVertices() {
   if (inBeginEnd_) return;  // only materials change inside Begin/End, handled by processPendingVertices
+  const bool drew = !prims_.empty();
+  flushVerticesKeepFormat();
+  if (drew) formatHasPosition_ = formatHasColor_ = false;
+}
+
+void Engine::flushVerticesKeepFormat() {
   if (!prims_.empty()) drawBatch();
   prims_.clear();
   batch_.clear();
@@ -211,11 +225,19 @@ void Engine::flushVertices() {
   batchIndexed_ = false;
 }
 
+BatchInputs Engine::batchInputs() const {
+  BatchInputs in;
+  in.colorVaries = batchFromArrays_ ? st_.arrays.color.enabled : formatHasColor_;
+  in.currentColor = st_.current.color.data();
+  in.currentSecondaryColor = st_.current.secondaryColor.data();
+  return in;
+}
+
 void Engine::processPendingVertices() {
   if (processedCount_ >= batch_.size()) return;
   const DerivedState& d = validate();
   processed_.resize(batch_.size());
-  processVertices(d, batch_.data() + processedCount_, static_cast<int>(batch_.size() - processedCount_),
+  processVertices(d, batchInputs(), batch_.data() + processedCount_, static_cast<int>(batch_.size() - processedCount_),
                   processed_.data() + processedCount_, scratch_);
   processedCount_ = batch_.size();
 }
@@ -227,7 +249,7 @@ void Engine::drawBatch() {
   if (d.drawsNothing) return;
   lineStipple_.pattern = st_.raster.lineStipplePattern;
   lineStipple_.factor = st_.raster.lineStippleFactor;
-  PrimitiveAssembler assembler(d, fb_, lineStipple_);
+  PrimitiveAssembler assembler(d, fb_, lineStipple_, batchInputs().constantColors(d));
   for (const Prim& p : prims_) assembler.draw(p.mode, processed_.data() + p.start, p.count, p.indexed);
 }
 

@@ -12,6 +12,7 @@
 #include "fixedgl/context.hpp"
 #include "framebuffer/framebuffer.hpp"
 #include "state/gl_state.hpp"
+#include "vertex/vertex_processor.hpp"
 #include "vertex/vertex_types.hpp"
 
 namespace fgl {
@@ -151,6 +152,7 @@ class Engine {
   bool validateDrawMode(GLenum mode);
   void drawBatch();
   void processPendingVertices();
+  void flushVerticesKeepFormat();
   void updateColorMaterialFromCurrent();
 
   ContextOptions options_;
@@ -166,6 +168,12 @@ class Engine {
   std::vector<RawVertex> batch_;
   std::vector<Prim> prims_;
   bool batchIndexed_ = false;
+  // The reference's vertex format: attributes given since the last flush. A
+  // colour given only before the first glBegin of a batch is not per-vertex.
+  bool formatHasPosition_ = false;
+  bool formatHasColor_ = false;
+  bool batchFromArrays_ = false;  // the batch came from glDrawArrays/glDrawElements
+  BatchInputs batchInputs() const;
 
   DerivedState derived_;
   bool derivedValid_ = false;

@@ -249,7 +249,9 @@ void Engine::drawArrays(GLenum mode, GLint first, GLsizei count) {
   batch_.resize(static_cast<size_t>(count));
   for (int i = 0; i < count; ++i) fetchArrayElement(first + i, batch_[static_cast<size_t>(i)]);
   prims_.push_back(Prim{mode, 0, count, false});
+  batchFromArrays_ = true;
   flushVertices();
+  batchFromArrays_ = false;
 }
 
 void Engine::drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
@@ -282,7 +284,9 @@ void Engine::drawElements(GLenum mode, GLsizei count, GLenum type, const void* i
   }
   prims_.push_back(Prim{mode, 0, count, true});
   batchIndexed_ = true;
+  batchFromArrays_ = true;
   flushVertices();
+  batchFromArrays_ = false;
 }
 
 void Engine::interleavedArrays(GLenum format, GLsizei stride, const void* ptr) {

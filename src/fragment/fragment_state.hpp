@@ -17,6 +17,7 @@ struct FragmentState {
   bool alphaTest = false;
   GLenum alphaFunc = GL_ALWAYS;
   float alphaRef = 0;
+  uint8_t alphaRef8 = 0;  // the reference value as the RGBA8 buffer stores it
   bool blend = false;
   GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
   uint32_t colorWriteMask = 0xffffffffu;  // byte mask over RGBA8

@@ -1,6 +1,7 @@
 #include "primitive/assembly.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "raster/point_setup.hpp"
@@ -36,7 +37,29 @@ int verticesPerPrimitive(GLenum mode) {
   }
 }
 
+bool isTriangleMode(GLenum mode) { return mode >= GL_TRIANGLES; }
+bool isLineMode(GLenum mode) { return mode == GL_LINES || mode == GL_LINE_STRIP || mode == GL_LINE_LOOP; }
+
+// Window-space determinant of the draw module: e = v0 - v2, f = v1 - v2.
+float determinant(const ProcessedVertex& v0, const ProcessedVertex& v1, const ProcessedVertex& v2) {
+  const float ex = v0.window[0] - v2.window[0], ey = v0.window[1] - v2.window[1];
+  const float fx = v1.window[0] - v2.window[0], fy = v1.window[1] - v2.window[1];
+  return ex * fy - ey * fx;
+}
+
+constexpr uint32_t kColorVaryings = 0xffu;  // kColor0 and kColor1, 4 floats each
+
 }  // namespace
+
+PrimitiveAssembler::PrimitiveAssembler(const DerivedState& d, Framebuffer& fb, raster::LineStipple& stipple,
+                                       bool constantColors)
+    : d_(d), fb_(fb), stipple_(stipple) {
+  clipper_.configure(d.viewport, d.userPlanes, d.userPlaneMask, d.flatShade);
+  colorFlatMask_ = (d.flatShade || constantColors) ? kColorVaryings : 0u;
+  constantInterp_ = d.flatShade && !constantColors;
+  line_ = d.line;
+  line_.flatMask |= colorFlatMask_;
+}
 
 void PrimitiveAssembler::draw(GLenum mode, const ProcessedVertex* v, int count, bool indexed) {
   const bool independent = mode == GL_POINTS || mode == GL_LINES || mode == GL_TRIANGLES || mode == GL_QUADS;
@@ -52,8 +75,9 @@ void PrimitiveAssembler::draw(GLenum mode, const ProcessedVertex* v, int count, 
 void PrimitiveAssembler::drawChunk(GLenum mode, const ProcessedVertex* v, int n, bool indexed) {
   uint32_t anyClip = 0;
   for (int i = 0; i < n; ++i) anyClip |= v[i].clipMask;
-  const bool unfilled = d_.polygonModeFront != GL_FILL || d_.polygonModeBack != GL_FILL;
-  pipeline_ = anyClip != 0 || unfilled || d_.lineStipple;
+  pipeline_ = anyClip != 0 || (isTriangleMode(mode) && d_.trianglesNeedPipeline) ||
+              (isLineMode(mode) && d_.linesNeedPipeline);
+  const Edges all{true, true, true, true};
 
   switch (mode) {
     case GL_POINTS:
@@ -68,45 +92,25 @@ void PrimitiveAssembler::drawChunk(GLenum mode, const ProcessedVertex* v, int n,
       if (mode == GL_LINE_LOOP && n >= 2) line(v[n - 1], v[0], false);
       break;
     case GL_TRIANGLES:
-      for (int i = 0; i + 2 < n; i += 3) {
-        if (pipeline_)
-          trianglePipeline(v[i], v[i + 1], v[i + 2], true, true, true);
-        else
-          triangleDirect(v[i], v[i + 1], v[i + 2]);
-      }
+      for (int i = 0; i + 2 < n; i += 3) triangle(v[i], v[i + 1], v[i + 2], all);
       break;
     case GL_TRIANGLE_STRIP:
-      for (int i = 2; i < n; ++i) {
-        // The last vertex stays last (provoking); odd triangles swap the first two.
-        const ProcessedVertex& a = (i & 1) ? v[i - 1] : v[i - 2];
-        const ProcessedVertex& b = (i & 1) ? v[i - 2] : v[i - 1];
-        if (pipeline_)
-          trianglePipeline(a, b, v[i], true, true, true);
-        else
-          triangleDirect(a, b, v[i]);
-      }
+      // The last vertex stays last (provoking); odd triangles swap the first two.
+      for (int i = 2; i < n; ++i) triangle((i & 1) ? v[i - 1] : v[i - 2], (i & 1) ? v[i - 2] : v[i - 1], v[i], all);
       break;
     case GL_TRIANGLE_FAN:
-      for (int i = 2; i < n; ++i) {
-        if (pipeline_)
-          trianglePipeline(v[0], v[i - 1], v[i], true, true, true);
-        else
-          triangleDirect(v[0], v[i - 1], v[i]);
-      }
+      for (int i = 2; i < n; ++i) triangle(v[0], v[i - 1], v[i], all);
       break;
     case GL_QUADS:
       for (int i = 0; i + 3 < n; i += 4) {
         const ProcessedVertex &a = v[i], &b = v[i + 1], &c = v[i + 2], &e = v[i + 3];
-        if (pipeline_) {
-          trianglePipeline(a, b, e, true, false, true);
-          trianglePipeline(b, c, e, true, true, false);
-        } else if (!d_.flatShade && !indexed) {
-          // llvmpipe's own quad split for smooth, unclipped, non-indexed quads: diagonal a-c.
-          triangleDirect(a, b, c);
-          triangleDirect(a, c, e);
+        if (!pipeline_ && !constantInterp_ && !indexed) {
+          // llvmpipe's own split of smooth, unclipped, non-indexed quads: diagonal a-c.
+          triangle(a, b, c, all);
+          triangle(a, c, e, all);
         } else {
-          triangleDirect(a, b, e);
-          triangleDirect(b, c, e);
+          triangle(a, b, e, {true, false, true, true});
+          triangle(b, c, e, {true, true, false, false});
         }
       }
       break;
@@ -114,125 +118,131 @@ void PrimitiveAssembler::drawChunk(GLenum mode, const ProcessedVertex* v, int n,
       for (int i = 0; i + 3 < n; i += 2) {
         const ProcessedVertex &a = v[i], &b = v[i + 1], &c = v[i + 2], &e = v[i + 3];
         if (pipeline_) {
-          trianglePipeline(c, a, e, true, false, true);
-          trianglePipeline(a, b, e, true, true, false);
+          triangle(c, a, e, {true, false, true, true});
+          triangle(a, b, e, {true, true, false, false});
         } else {
-          triangleDirect(a, b, e);
-          triangleDirect(c, a, e);
+          triangle(a, b, e, all);
+          triangle(c, a, e, all);
         }
       }
       break;
     case GL_POLYGON:
-      for (int i = 2; i < n; ++i) {
-        // The first vertex is provoking and goes last.
-        if (pipeline_)
-          trianglePipeline(v[i - 1], v[i], v[0], true, i == n - 1, i == 2);
-        else
-          triangleDirect(v[i - 1], v[i], v[0]);
-      }
+      // The first vertex is provoking and goes last.
+      for (int i = 2; i < n; ++i) triangle(v[i - 1], v[i], v[0], {true, i == n - 1, i == 2, i == 2});
       break;
     default:
       break;
   }
 }
 
-void PrimitiveAssembler::triangleDirect(const ProcessedVertex& a, const ProcessedVertex& b, const ProcessedVertex& c) {
-  rasterTriangle(a, b, c);
+void PrimitiveAssembler::triangle(const ProcessedVertex& a, const ProcessedVertex& b, const ProcessedVertex& c,
+                                  Edges e) {
+  if (!pipeline_) {
+    setupAndShade(a, b, c, d_.twoSideColors, true);
+    return;
+  }
+  const uint32_t all = a.clipMask | b.clipMask | c.clipMask;
+  if (all == 0) {
+    pipelineTriangle(ClipTriangle{{&a, &b, &c}, {e.e0, e.e1, e.e2}, e.reset});
+  } else if ((a.clipMask & b.clipMask & c.clipMask) == 0) {
+    const bool edges[3] = {e.e0, e.e1, e.e2};
+    clipper_.clipTriangle(a, b, c, edges, [&](const ClipTriangle& t) {
+      ClipTriangle u = t;
+      u.resetStipple = t.resetStipple && e.reset;
+      pipelineTriangle(u);
+    });
+  }
 }
 
-void PrimitiveAssembler::rasterTriangle(const ProcessedVertex& a, const ProcessedVertex& b, const ProcessedVertex& c) {
+// The draw-module stages after clipping: cull, then (when the draw module owns
+// them) two-side, offset, flat shade and the unfilled modes.
+void PrimitiveAssembler::pipelineTriangle(const ClipTriangle& t) {
+  const ProcessedVertex& v0 = *t.v[0];
+  const ProcessedVertex& v1 = *t.v[1];
+  const ProcessedVertex& v2 = *t.v[2];
+  const float det = determinant(v0, v1, v2);
+  if (d_.cullFront || d_.cullBack || d_.drawModuleTwoSideOffset) {
+    // det < 0 is counter-clockwise in this Y-down space; zero area counts as back.
+    const bool front = det != 0.0f && ((det < 0.0f) == d_.frontIsCCW);
+    if ((front && d_.cullFront) || (!front && d_.cullBack)) return;
+  }
+  if (!d_.drawModuleTwoSideOffset) {
+    setupAndShade(v0, v1, v2, d_.twoSideColors, true);
+    return;
+  }
+
+  ProcessedVertex tv[3] = {v0, v1, v2};
+  // Two-side stage: back iff det * sign < 0 (sign -1 when CCW is front): zero area keeps front colours.
+  const bool back = d_.frontIsCCW ? det > 0.0f : det < 0.0f;
+  if (d_.twoSideColors && back)
+    for (auto& p : tv) std::memcpy(p.front, p.back, sizeof(p.front));
+  // Unfilled stage's facing: det >= 0 is clockwise.
+  const bool modeFront = d_.frontIsCCW ? det < 0.0f : det >= 0.0f;
+  const GLenum mode = modeFront ? d_.polygonModeFront : d_.polygonModeBack;
+  // Offset stage: enabled for the first triangle's fill mode, kept until flush.
+  if (d_.offsetAny) {
+    if (!offsetDecided_) {
+      const bool on = mode == GL_FILL ? d_.offsetFill : mode == GL_LINE ? d_.offsetLine : d_.offsetPoint;
+      offsetFactor_ = on ? d_.offsetFactor : 0.0f;
+      offsetUnits_ = on ? static_cast<float>(d_.offsetUnits * (1.0 / 16777215.0) * 2) : 0.0f;
+      offsetDecided_ = true;
+    }
+    const float invDet = 1.0f / det;
+    const float ex = tv[0].window[0] - tv[2].window[0], ey = tv[0].window[1] - tv[2].window[1];
+    const float ez = tv[0].window[2] - tv[2].window[2];
+    const float fx = tv[1].window[0] - tv[2].window[0], fy = tv[1].window[1] - tv[2].window[1];
+    const float fz = tv[1].window[2] - tv[2].window[2];
+    const float a = ey * fz - ez * fy;
+    const float b = ez * fx - ex * fz;
+    const float dzdx = std::fabs(a * invDet), dzdy = std::fabs(b * invDet);
+    const float mult = std::max(dzdx, dzdy) * offsetFactor_;
+    const float zoffset = offsetUnits_ + mult;
+    for (auto& p : tv) p.window[2] = std::clamp(p.window[2] + zoffset, 0.0f, 1.0f);
+  }
+  // Flat-shade stage: every vertex takes the provoking (last) vertex's colours.
+  if (d_.flatShade)
+    for (int i = 0; i < 2; ++i) std::memcpy(tv[i].front, tv[2].front, sizeof(tv[i].front));
+
+  switch (mode) {
+    case GL_LINE:
+      // Edges (v2,v0), (v0,v1), (v1,v2), each needing its flag and its start vertex's edge flag.
+      if (t.edge[2] && tv[2].edgeFlag) rasterLine(tv[2], tv[0], t.resetStipple);
+      if (t.edge[0] && tv[0].edgeFlag) rasterLine(tv[0], tv[1], false);
+      if (t.edge[1] && tv[1].edgeFlag) rasterLine(tv[1], tv[2], false);
+      return;
+    case GL_POINT:
+      for (int i = 0; i < 3; ++i)
+        if (t.edge[i] && tv[i].edgeFlag) point(tv[i]);
+      return;
+    default:
+      setupAndShade(tv[0], tv[1], tv[2], false, false);
+      return;
+  }
+}
+
+void PrimitiveAssembler::setupAndShade(const ProcessedVertex& a, const ProcessedVertex& b, const ProcessedVertex& c,
+                                       bool llvmpipeTwoSide, bool llvmpipeOffset) {
   raster::TriangleState ts;
   ts.cullFront = d_.cullFront;
   ts.cullBack = d_.cullBack;
   ts.frontIsCCW = d_.frontIsCCW;
-  ts.flatShade = d_.flatShade;
+  ts.flatMask = colorFlatMask_;
   ts.numVaryings = d_.numVaryings;
   ts.perspectiveMask = d_.perspectiveMask;
-  ts.offsetEnabled = d_.offsetFill && (d_.offsetFactor != 0.0f || d_.offsetUnits != 0.0f);
+  ts.offsetEnabled = llvmpipeOffset && !d_.drawModuleTwoSideOffset && d_.offsetFill &&
+                     (d_.offsetFactor != 0.0f || d_.offsetUnits != 0.0f);
   ts.offsetFactor = d_.offsetFactor;
   ts.offsetUnits = d_.offsetUnits;
   const raster::SetupVertex sa = toSetup(a, false), sb = toSetup(b, false), sc = toSetup(c, false);
   raster::RasterPrim prim;
   bool ok;
-  if (d_.twoSideColors) {
+  if (llvmpipeTwoSide && !d_.drawModuleTwoSideOffset) {
     const raster::SetupVertex back[3] = {toSetup(a, true), toSetup(b, true), toSetup(c, true)};
     ok = raster::setupTriangle(sa, sb, sc, ts, prim, back);
   } else {
     ok = raster::setupTriangle(sa, sb, sc, ts, prim);
   }
   if (ok) raster::shadePrimitive(prim, d_.fragment, fb_);
-}
-
-void PrimitiveAssembler::trianglePipeline(const ProcessedVertex& a, const ProcessedVertex& b, const ProcessedVertex& c,
-                                          bool e0, bool e1, bool e2) {
-  const bool edges[3] = {e0 && a.edgeFlag, e1 && b.edgeFlag, e2 && c.edgeFlag};
-  const bool unfilled = d_.polygonModeFront != GL_FILL || d_.polygonModeBack != GL_FILL;
-  auto emit = [&](const ClipTriangle& t) {
-    const ProcessedVertex& v0 = *t.v[0];
-    const ProcessedVertex& v1 = *t.v[1];
-    const ProcessedVertex& v2 = *t.v[2];
-    if (d_.cullFront || d_.cullBack || unfilled) {
-      // The draw module's cull stage: float determinant in window space; zero counts as back.
-      const float ex = v0.window[0] - v2.window[0], ey = v0.window[1] - v2.window[1];
-      const float fx = v1.window[0] - v2.window[0], fy = v1.window[1] - v2.window[1];
-      const float det = ex * fy - ey * fx;
-      bool front;
-      if (det != 0.0f) {
-        const bool ccw = det < 0.0f;
-        front = (ccw == d_.frontIsCCW);
-      } else {
-        front = false;
-      }
-      if ((front && d_.cullFront) || (!front && d_.cullBack)) return;
-      if (unfilled) {
-        const ProcessedVertex* vs[3] = {&v0, &v1, &v2};
-        unfilledTriangle(vs, t.edge);
-        return;
-      }
-    }
-    rasterTriangle(v0, v1, v2);
-  };
-  const uint32_t all = a.clipMask | b.clipMask | c.clipMask;
-  if (all == 0) {
-    ClipTriangle t{{&a, &b, &c}, {edges[0], edges[1], edges[2]}};
-    emit(t);
-  } else if ((a.clipMask & b.clipMask & c.clipMask) == 0) {
-    clipper_.clipTriangle(a, b, c, edges, emit);
-  }
-}
-
-void PrimitiveAssembler::unfilledTriangle(const ProcessedVertex* v[3], const bool edges[3]) {
-  // Facing from the float determinant, as the draw module's unfilled stage sees it.
-  const float ex = v[0]->window[0] - v[2]->window[0], ey = v[0]->window[1] - v[2]->window[1];
-  const float fx = v[1]->window[0] - v[2]->window[0], fy = v[1]->window[1] - v[2]->window[1];
-  const float det = ex * fy - ey * fx;
-  const bool front = (det < 0.0f) == d_.frontIsCCW && det != 0.0f;
-  const GLenum mode = front ? d_.polygonModeFront : d_.polygonModeBack;
-  // Two-sided colours and flat shading resolved per triangle before it becomes lines/points.
-  ProcessedVertex tv[3] = {*v[0], *v[1], *v[2]};
-  for (auto& p : tv) {
-    if (d_.twoSideColors && !front) std::memcpy(p.front, p.back, sizeof(p.front));
-    if (d_.flatShade) std::memcpy(p.front, (d_.twoSideColors && !front) ? v[2]->back : v[2]->front, sizeof(p.front));
-    p.clipMask = 0;
-  }
-  if (mode == GL_FILL) {
-    raster::TriangleState ts;
-    ts.frontIsCCW = d_.frontIsCCW;
-    ts.flatShade = d_.flatShade;
-    ts.numVaryings = d_.numVaryings;
-    ts.perspectiveMask = d_.perspectiveMask;
-    raster::RasterPrim prim;
-    if (raster::setupTriangle(toSetup(tv[0], false), toSetup(tv[1], false), toSetup(tv[2], false), ts, prim))
-      raster::shadePrimitive(prim, d_.fragment, fb_);
-    return;
-  }
-  if (mode == GL_LINE) {
-    for (int i = 0; i < 3; ++i)
-      if (edges[i]) rasterLine(tv[i], tv[(i + 1) % 3], true);
-    return;
-  }
-  for (int i = 0; i < 3; ++i)
-    if (edges[i]) point(tv[i]);
 }
 
 void PrimitiveAssembler::line(const ProcessedVertex& a, const ProcessedVertex& b, bool resetStipple) {
@@ -245,16 +255,15 @@ void PrimitiveAssembler::line(const ProcessedVertex& a, const ProcessedVertex& b
 }
 
 void PrimitiveAssembler::rasterLine(const ProcessedVertex& a, const ProcessedVertex& b, bool resetStipple) {
-  raster::LineState ls = d_.line;
   const raster::SetupVertex sa = toSetup(a, false), sb = toSetup(b, false);
   raster::RasterPrim prim;
   if (d_.lineStipple) {
-    raster::stippleLine(sa, sb, ls, resetStipple, stipple_, segments_);
+    raster::stippleLine(sa, sb, line_, resetStipple, stipple_, segments_);
     for (const auto& seg : segments_)
-      if (raster::setupLine(seg.v0, seg.v1, ls, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
+      if (raster::setupLine(seg.v0, seg.v1, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
     return;
   }
-  if (raster::setupLine(sa, sb, ls, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
+  if (raster::setupLine(sa, sb, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
 }
 
 void PrimitiveAssembler::point(const ProcessedVertex& a) {

@@ -79,8 +79,9 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
         for (int c = 0; c < 3; ++c) color[c] = color[c] + var[kColor1 + c];
 
       if (alphaTest) {
-        const float a = std::clamp(color[3], 0.0f, 1.0f);
-        if (!compareAlpha(fs.alphaFunc, std::isnan(color[3]) ? 0.0f : a, fs.alphaRef)) continue;
+        // llvmpipe tests alpha in the colour buffer's precision: both sides as unorm8.
+        const uint8_t a8 = refmath::floatToUnorm8(color[3]);
+        if (!compareAlpha(fs.alphaFunc, float(a8), float(fs.alphaRef8))) continue;
       }
 
       if (depthTest) {

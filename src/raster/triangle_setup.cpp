@@ -105,10 +105,10 @@ bool setupTriangle(const SetupVertex& in0, const SetupVertex& in1, const SetupVe
     for (int i = 0; i < 3; ++i) attr[i] = &back[order[i]];
 
   out.numVaryings = st.numVaryings;
-  out.perspectiveMask = st.flatShade ? 0u : st.perspectiveMask;
+  out.perspectiveMask = st.perspectiveMask & ~st.flatMask;
   for (int k = 0; k < st.numVaryings; ++k) {
     const size_t kk = static_cast<size_t>(k);
-    if (st.flatShade) {
+    if (st.flatMask & (1u << k)) {
       out.planes[kk] = Plane{attr[2]->v[kk], 0.0f, 0.0f};
     } else if (st.perspectiveMask & (1u << k)) {
       out.planes[kk] = ps.plane(attr[0]->v[kk] * s[0]->invW, attr[1]->v[kk] * s[1]->invW, attr[2]->v[kk] * s[2]->invW);

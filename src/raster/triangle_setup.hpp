@@ -14,7 +14,7 @@ inline constexpr int kSubpixelOne = 1 << kSubpixelBits;
 struct TriangleState {
   bool cullFront = false, cullBack = false;
   bool frontIsCCW = true;
-  bool flatShade = false;
+  uint32_t flatMask = 0;  // varyings that take the provoking vertex's value (flat colours, constant inputs)
   int numVaryings = kVaryingCount;
   uint32_t perspectiveMask = 0;  // varyings interpolated perspective-correctly (colours, texcoords)
   bool offsetEnabled = false;

@@ -77,8 +77,9 @@ void lightVertices(const DerivedState& d, const RawVertex* in, int count, Proces
 
 }  // namespace
 
-void processVertices(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out,
-                     PipelineScratch& scratch, bool useSpecialised) {
+void processVertices(const DerivedState& d, const BatchInputs& inputs, const RawVertex* in, int count,
+                     ProcessedVertex* out, PipelineScratch& scratch, bool useSpecialised) {
+  const bool constantColors = inputs.constantColors(d);
   for (int v = 0; v < count; ++v) {
     const RawVertex& r = in[v];
     ProcessedVertex& o = out[v];
@@ -87,7 +88,10 @@ void processVertices(const DerivedState& d, const RawVertex* in, int count, Proc
     d.viewport.applyFused(o.clip, o.window);
     std::memcpy(o.texCoord, r.texCoord, sizeof(o.texCoord));
     o.edgeFlag = r.edgeFlag;
-    if (!d.lighting) {
+    if (constantColors) {
+      std::memcpy(o.front[0], inputs.currentColor, sizeof(float) * 4);
+      std::memcpy(o.front[1], inputs.currentSecondaryColor, sizeof(float) * 4);
+    } else if (!d.lighting) {
       std::memcpy(o.front[0], r.color, sizeof(float) * 4);
       std::memcpy(o.front[1], r.secondaryColor, sizeof(float) * 4);
     } else {
@@ -97,7 +101,7 @@ void processVertices(const DerivedState& d, const RawVertex* in, int count, Proc
     std::memcpy(o.back, o.front, sizeof(o.back));
   }
   if (d.lighting) lightVertices(d, in, count, out, scratch, useSpecialised);
-  if (d.clampVertexColor) {
+  if (d.clampVertexColor && !constantColors) {
     for (int v = 0; v < count; ++v) {
       ProcessedVertex& o = out[v];
       for (int s = 0; s < 2; ++s)

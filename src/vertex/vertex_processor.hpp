@@ -8,7 +8,17 @@
 
 namespace fgl {
 
-void processVertices(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out,
-                     PipelineScratch& scratch, bool useSpecialised = true);
+// Which vertex attributes the batch really varies (the reference's vertex
+// format); an attribute that does not vary is read from the current value.
+struct BatchInputs {
+  bool colorVaries = true;
+  const float* currentColor = nullptr;           // used when !colorVaries
+  const float* currentSecondaryColor = nullptr;  // likewise
+  // Unlit and constant: colours reach the fragment stage uninterpolated and unclamped.
+  bool constantColors(const DerivedState& d) const { return !d.lighting && !colorVaries; }
+};
+
+void processVertices(const DerivedState& d, const BatchInputs& inputs, const RawVertex* in, int count,
+                     ProcessedVertex* out, PipelineScratch& scratch, bool useSpecialised = true);
 
 }  // namespace fgl

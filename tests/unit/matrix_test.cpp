@@ -28,6 +28,11 @@
 #include <string>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+// OSMesa never frees the framebuffers of destroyed contexts; those leaks are Mesa's.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace {
 
 using fgl::Matrix;
@@ -43,7 +48,10 @@ std::string hexFloat(float v) {
 
 std::string describe(const float* v, int n) {
   std::string s = "[";
-  for (int i = 0; i < n; ++i) s += (i ? " " : "") + hexFloat(v[i]);
+  for (int i = 0; i < n; ++i) {
+    if (i) s += ' ';
+    s += hexFloat(v[i]);
+  }
   return s + "]";
 }
 
@@ -356,7 +364,8 @@ class LockstepRun {
 
   bool frustum() {
     const float l = rnd_.uniform(-3, 3);
-    const float r = rnd_.chance(0.5) ? -l : l + rnd_.uniform(0.1, 4) * (rnd_.chance(0.8) ? 1.0F : -1.0F);
+    const float width = rnd_.uniform(0.1, 4);
+    const float r = rnd_.chance(0.5) ? -l : l + (rnd_.chance(0.8) ? width : -width);
     const float b = rnd_.uniform(-3, 3);
     const float t = b + rnd_.uniform(0.1, 4);
     const float n = rnd_.chance(0.3) ? 1.0F : rnd_.uniform(0.01, 10);
@@ -425,9 +434,14 @@ class LockstepRun {
       }
       case 9: {  // a slightly perturbed rotation (within the classification tolerance)
         Matrix rot;
-        rot.rotate(rnd_.uniform(-180, 180), rnd_.uniform(-1, 1), rnd_.uniform(-1, 1), 1);
+        const float angle = rnd_.uniform(-180, 180);
+        const float ax = rnd_.uniform(-1, 1);
+        const float ay = rnd_.uniform(-1, 1);
+        rot.rotate(angle, ax, ay, 1);
         std::memcpy(m.data(), rot.data(), sizeof(float) * 16);
-        m[static_cast<size_t>(rnd_.below(3) * 4 + rnd_.below(3))] += rnd_.chance(0.5) ? 1e-7F : 2e-6F;
+        const int col = rnd_.below(3);
+        const int row = rnd_.below(3);
+        m[static_cast<size_t>(col * 4 + row)] += rnd_.chance(0.5) ? 1e-7F : 2e-6F;
         break;
       }
       default: {  // 2D affine
@@ -731,6 +745,46 @@ TEST_F(MesaQuirks, NoOpCallsLeaveClassificationAlone) {
   EXPECT_FALSE(model.isDirty());
 }
 
+TEST_F(MesaQuirks, ProductIsFormedOnlyWhenAMatrixChanged) {
+  // P = translate(0.5, 0, 0) loaded as floats (classified "projective" until
+  // analysed); MV a rotation whose first column is (-0, -1, -0). With P
+  // unanalysed the product takes the full 4x4 path and MVP[0] = (-0) + 0.5*0 = +0;
+  // with both affine the short path leaves -0.
+  const float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.5F, 0, 0, 1};
+  const float modelview[16] = {-0.0F, -1, -0.0F, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  Matrix p, mv;
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(projection);
+  p.load(projection);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(modelview);
+  mv.load(modelview);
+
+  mv.analyse();  // draw-time validation analyses the changed modelview only
+  const Matrix first = Matrix::product(p, mv);
+  EXPECT_TRUE(sameBits(mesa_.readModelViewProjection().data(), first.data(), 16));
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(first.data()[0]), 0u);
+
+  // glPushMatrix analyses P, glPopMatrix restores an identical copy: no state
+  // change, so Mesa keeps the old product although P's classification changed.
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glPopMatrix();
+  p.analyse();
+  glMatrixMode(GL_MODELVIEW);
+  EXPECT_TRUE(sameBits(mesa_.readModelViewProjection().data(), first.data(), 16));
+  const Matrix recomputed = Matrix::product(p, mv);
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(recomputed.data()[0]), 0x80000000u);  // would be wrong here
+
+  // A real modelview change makes Mesa form the product again, now with P's new bits.
+  glTranslatef(0, 0, 0);
+  mv.translate(0, 0, 0);
+  mv.analyse();
+  const Matrix third = Matrix::product(p, mv);
+  EXPECT_TRUE(sameBits(mesa_.readModelViewProjection().data(), third.data(), 16));
+  EXPECT_EQ(std::bit_cast<std::uint32_t>(third.data()[0]), 0x80000000u);
+}
+
 // ---------------------------------------------------------------------------
 // Inverse properties, independent of Mesa.
 
@@ -773,34 +827,45 @@ double infNorm(const double* m) {
 }
 
 // Builds well-conditioned matrices of every kind through the public API.
+// (Random draws go into named locals first: argument evaluation order is
+// unspecified and would make the cases compiler dependent.)
 Matrix randomWellConditioned(Random& rnd, int kind) {
+  float v[6];
+  for (float& x : v) x = rnd.uniform(-1, 1);
+  const float angle = rnd.uniform(-180, 180);
   Matrix m;
   switch (kind) {
-    case 0: m.rotate(rnd.uniform(-180, 180), rnd.uniform(-1, 1), rnd.uniform(-1, 1), rnd.uniform(-1, 1)); break;
+    case 0: m.rotate(angle, v[0], v[1], v[2]); break;
     case 1:
-      m.translate(rnd.uniform(-10, 10), rnd.uniform(-10, 10), rnd.uniform(-10, 10));
-      m.rotate(rnd.uniform(-180, 180), rnd.uniform(-1, 1), rnd.uniform(-1, 1), rnd.uniform(-1, 1));
+      m.translate(10 * v[3], 10 * v[4], 10 * v[5]);
+      m.rotate(angle, v[0], v[1], v[2]);
       break;
     case 2: {
-      const float s = rnd.uniform(0.5, 2);
-      m.rotate(rnd.uniform(-180, 180), 0, 0, 1);
+      const float s = 1.25F + 0.75F * v[0];
+      m.rotate(angle, 0, 0, 1);
       m.scale(s, s, s);
-      m.translate(rnd.uniform(-10, 10), rnd.uniform(-10, 10), 0);
+      m.translate(10 * v[1], 10 * v[2], 0);
       break;
     }
-    case 3: m.scale(rnd.uniform(0.5, 2), rnd.uniform(0.5, 2), rnd.uniform(0.5, 2)); m.translate(1, -2, 3); break;
+    case 3:
+      m.scale(1.25F + 0.75F * v[0], 1.25F + 0.75F * v[1], 1.25F + 0.75F * v[2]);
+      m.translate(1, -2, 3);
+      break;
     case 4:
-      m.scale(rnd.uniform(0.5, 2), rnd.uniform(0.5, 2), 1);
-      m.translate(rnd.uniform(-5, 5), rnd.uniform(-5, 5), 0);
+      m.scale(1.25F + 0.75F * v[0], 1.25F + 0.75F * v[1], 1);
+      m.translate(5 * v[2], 5 * v[3], 0);
       break;
     case 5:
-      m.frustum(-1, 1, -0.75F, 0.75F, rnd.uniform(0.5, 2), rnd.uniform(5, 20));
-      m.rotate(rnd.uniform(-180, 180), 1, 1, 0);
+      m.frustum(-1, 1, -0.75F, 0.75F, 1.25F + 0.75F * v[0], 12.5F + 7.5F * v[1]);
+      m.rotate(angle, 1, 1, 0);
       break;
-    case 6: m.ortho(-2, 3, -1, 4, -5, 5); m.rotate(rnd.uniform(-180, 180), 0.2F, -1, 0.4F); break;
+    case 6:
+      m.ortho(-2, 3, -1, 4, -5, 5);
+      m.rotate(angle, 0.2F, -1, 0.4F);
+      break;
     default: {
       float g[16];
-      for (float& v : g) v = rnd.uniform(-1, 1);
+      for (float& x : g) x = rnd.uniform(-1, 1);
       for (int i = 0; i < 4; ++i) g[i * 5] += 3;  // diagonally dominant
       m.load(g);
       break;
@@ -851,7 +916,9 @@ TEST(MatrixInverse, RotationInverseIsExactTranspose) {
   Random rnd(5);
   for (int i = 0; i < 500; ++i) {
     Matrix m;
-    m.rotate(rnd.uniform(-360, 360), rnd.uniform(-1, 1), rnd.uniform(-1, 1), rnd.uniform(0.1, 1));
+    const float angle = rnd.uniform(-360, 360);
+    const float x = rnd.uniform(-1, 1), y = rnd.uniform(-1, 1), z = rnd.uniform(0.1, 1);
+    m.rotate(angle, x, y, z);
     const float* inv = m.inverse();
     ASSERT_EQ(m.kind(), Matrix::Kind::Affine3D);
     ASSERT_TRUE(m.isLengthPreserving());

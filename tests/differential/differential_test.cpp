@@ -1,0 +1,443 @@
+// Differential tests: the same GL calls on fixedgl and on the real Mesa
+// (llvmpipe), compared bit for bit, colour and depth. Random scenes use fixed
+// seeds, so a failure reproduces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <random>
+
+#include "gl_api.hpp"
+
+namespace fgl::diff {
+namespace {
+
+struct Apis {
+  GlApi mesa, fixed;
+  bool ok = false;
+  std::string error;
+  Apis() {
+    setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+    if (!mesa.load(mesaOsmesaPath())) {
+      error = mesa.error;
+      return;
+    }
+    if (!fixed.load(fixedglOsmesaPath())) {
+      error = fixed.error;
+      return;
+    }
+    ok = true;
+  }
+};
+
+Apis& apis() {
+  static Apis a;
+  return a;
+}
+
+using Scene = std::function<void(GlApi&)>;
+
+struct Diff {
+  size_t colorPixels = 0, depthPixels = 0, drawn = 0;
+  int maxDelta = 0;
+  int firstX = -1, firstY = -1;
+};
+
+Diff compareScene(const Scene& scene, int w = 64, int h = 64) {
+  Apis& a = apis();
+  Diff d;
+  std::basic_string<unsigned char> cm, cf;
+  std::basic_string<GLuint> dm, df;
+  {
+    Surface s(a.mesa, w, h);
+    scene(a.mesa);
+    cm = s.readColor();
+    dm = s.readDepth();
+  }
+  {
+    Surface s(a.fixed, w, h);
+    scene(a.fixed);
+    cf = s.readColor();
+    df = s.readDepth();
+  }
+  for (int i = 0; i < w * h; ++i) {
+    bool differs = false;
+    for (int c = 0; c < 4; ++c) {
+      const int delta = std::abs(int(cm[size_t(4 * i + c)]) - int(cf[size_t(4 * i + c)]));
+      if (delta) differs = true;
+      d.maxDelta = std::max(d.maxDelta, delta);
+    }
+    if (differs) {
+      if (std::getenv("FGL_DIFF_VERBOSE") && d.colorPixels < 8)
+        std::fprintf(stderr, "  (%d,%d) mesa %d %d %d %d fixedgl %d %d %d %d\n", i % w, i / w, cm[size_t(4 * i)],
+                     cm[size_t(4 * i + 1)], cm[size_t(4 * i + 2)], cm[size_t(4 * i + 3)], cf[size_t(4 * i)],
+                     cf[size_t(4 * i + 1)], cf[size_t(4 * i + 2)], cf[size_t(4 * i + 3)]);
+      ++d.colorPixels;
+      if (d.firstX < 0) {
+        d.firstX = i % w;
+        d.firstY = i / w;
+      }
+    }
+    if (dm[size_t(i)] != df[size_t(i)]) ++d.depthPixels;
+    if (cm[size_t(4 * i)] != 0 || cm[size_t(4 * i + 1)] != 0 || cm[size_t(4 * i + 2)] != 0) ++d.drawn;
+  }
+  return d;
+}
+
+#define EXPECT_IDENTICAL(diff, what)                                                                     \
+  EXPECT_EQ((diff).colorPixels, 0u) << what << ": max delta " << (diff).maxDelta << ", first at ("       \
+                                    << (diff).firstX << "," << (diff).firstY << ")";                     \
+  EXPECT_EQ((diff).depthPixels, 0u) << what
+
+class Differential : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!apis().ok) GTEST_SKIP() << "cannot load both OSMesa libraries: " << apis().error;
+  }
+};
+
+float uni(std::mt19937& r, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(r); }
+int pick(std::mt19937& r, int n) { return std::uniform_int_distribution<int>(0, n - 1)(r); }
+
+void perspectiveSetup(GlApi& gl) {
+  gl.glClearColor(0, 0, 0, 0);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadIdentity();
+  gl.glFrustum(-1, 1, -1, 1, 2, 10);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadIdentity();
+}
+
+void sphere(GlApi& gl, int slices, int stacks, float radius) {
+  for (int i = 0; i < stacks; ++i) {
+    const double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
+    gl.glBegin(GL_TRIANGLE_STRIP);
+    for (int j = 0; j <= slices; ++j) {
+      const double p = 2 * M_PI * j / slices;
+      const float x0 = float(cos(t0) * cos(p)), y0 = float(sin(t0)), z0 = float(cos(t0) * sin(p));
+      const float x1 = float(cos(t1) * cos(p)), y1 = float(sin(t1)), z1 = float(cos(t1) * sin(p));
+      gl.glNormal3f(x1, y1, z1);
+      gl.glVertex3f(radius * x1, radius * y1, radius * z1);
+      gl.glNormal3f(x0, y0, z0);
+      gl.glVertex3f(radius * x0, radius * y0, radius * z0);
+    }
+    gl.glEnd();
+  }
+}
+
+// A random but valid lighting configuration, applied identically to both sides.
+struct LightingConfig {
+  uint32_t seed;
+  void apply(GlApi& gl) const {
+    std::mt19937 r(seed);
+    gl.glEnable(GL_LIGHTING);
+    const int lights = 1 + pick(r, 4);
+    for (int i = 0; i < lights; ++i) {
+      const GLenum L = GL_LIGHT0 + GLenum(pick(r, 8));
+      gl.glEnable(L);
+      const float amb[4] = {uni(r, 0, 0.3f), uni(r, 0, 0.3f), uni(r, 0, 0.3f), 1};
+      const float dif[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      const float spe[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      gl.glLightfv(L, GL_AMBIENT, amb);
+      gl.glLightfv(L, GL_DIFFUSE, dif);
+      gl.glLightfv(L, GL_SPECULAR, spe);
+      const bool positional = pick(r, 2);
+      const float pos[4] = {uni(r, -3, 3), uni(r, -3, 3), uni(r, -1, 4), positional ? uni(r, 0.5f, 2) : 0.0f};
+      gl.glLightfv(L, GL_POSITION, pos);
+      if (pick(r, 3) == 0) {
+        const float dir[3] = {-pos[0] + uni(r, -1, 1), -pos[1] + uni(r, -1, 1), -pos[2] - 4 + uni(r, -1, 1)};
+        gl.glLightfv(L, GL_SPOT_DIRECTION, dir);
+        gl.glLightf(L, GL_SPOT_CUTOFF, uni(r, 10, 90));
+        gl.glLightf(L, GL_SPOT_EXPONENT, uni(r, 0, 128));
+      }
+      if (pick(r, 3) == 0) {
+        gl.glLightf(L, GL_CONSTANT_ATTENUATION, uni(r, 0.2f, 2));
+        gl.glLightf(L, GL_LINEAR_ATTENUATION, uni(r, 0, 0.5f));
+        gl.glLightf(L, GL_QUADRATIC_ATTENUATION, uni(r, 0, 0.2f));
+      }
+    }
+    for (GLenum face : {GL_FRONT, GL_BACK}) {
+      const float a[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1)};
+      const float d[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1)};
+      const float s[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      const float e[4] = {uni(r, 0, 0.3f), uni(r, 0, 0.3f), uni(r, 0, 0.3f), 1};
+      gl.glMaterialfv(face, GL_AMBIENT, a);
+      gl.glMaterialfv(face, GL_DIFFUSE, d);
+      gl.glMaterialfv(face, GL_SPECULAR, s);
+      gl.glMaterialfv(face, GL_EMISSION, e);
+      gl.glMaterialf(face, GL_SHININESS, pick(r, 4) == 0 ? 0.0f : uni(r, 1, 128));
+    }
+    const float ambient[4] = {uni(r, 0, 0.4f), uni(r, 0, 0.4f), uni(r, 0, 0.4f), 1};
+    gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    gl.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, pick(r, 2));
+    gl.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, pick(r, 2));
+    gl.glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, pick(r, 2) ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+    if (pick(r, 3) == 0) {
+      static const GLenum modes[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE};
+      static const GLenum faces[] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK};
+      gl.glColorMaterial(faces[pick(r, 3)], modes[pick(r, 5)]);
+      gl.glEnable(GL_COLOR_MATERIAL);
+    }
+    const int n = pick(r, 3);
+    if (n == 1) gl.glEnable(GL_NORMALIZE);
+    if (n == 2) gl.glEnable(GL_RESCALE_NORMAL);
+    if (pick(r, 2)) gl.glShadeModel(GL_FLAT);
+  }
+};
+
+TEST_F(Differential, SmoothTriangle) {
+  const Diff d = compareScene([](GlApi& gl) {
+    perspectiveSetup(gl);
+    gl.glTranslatef(0, 0, -4);
+    gl.glBegin(GL_TRIANGLES);
+    gl.glColor4f(1, 0, 0, 1);
+    gl.glVertex3f(-1, -1, 0);
+    gl.glColor4f(0, 1, 0, 1);
+    gl.glVertex3f(1, -1, 0);
+    gl.glColor4f(0, 0, 1, 1);
+    gl.glVertex3f(0, 1, -1);
+    gl.glEnd();
+  });
+  EXPECT_GT(d.drawn, 100u);
+  EXPECT_IDENTICAL(d, "smooth triangle");
+}
+
+TEST_F(Differential, RandomLitSpheres) {
+  int drawnScenes = 0;
+  for (uint32_t seed = 1; seed <= 60; ++seed) {
+    const LightingConfig cfg{seed};
+    std::mt19937 r(seed * 7919u);
+    const float sx = uni(r, 0.5f, 1.5f), sy = uni(r, 0.5f, 1.5f), sz = uni(r, 0.5f, 1.5f);
+    const float angle = uni(r, 0, 360), ax = uni(r, -1, 1), ay = uni(r, -1, 1), az = uni(r, -1, 1);
+    const bool scaled = pick(r, 2);
+    const Diff d = compareScene([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      gl.glEnable(GL_DEPTH_TEST);
+      cfg.apply(gl);
+      gl.glTranslatef(0, 0, -4);
+      gl.glRotatef(angle, ax, ay, az);
+      if (scaled) gl.glScalef(sx, sy, sz);
+      gl.glColor4f(0.8f, 0.3f, 0.5f, 0.9f);
+      sphere(gl, 16, 10, 1.2f);
+    });
+    if (d.drawn > 100) ++drawnScenes;
+    EXPECT_IDENTICAL(d, "lighting seed " << seed);
+  }
+  EXPECT_GT(drawnScenes, 50);
+}
+
+TEST_F(Differential, RandomTrianglesDepthCullClip) {
+  for (uint32_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937 r(seed);
+    static const GLenum funcs[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    const GLenum func = funcs[pick(r, 8)];
+    const int cull = pick(r, 4);
+    const bool cw = pick(r, 2);
+    const bool flat = pick(r, 2);
+    const float spread = pick(r, 3) == 0 ? 3.0f : 1.0f;  // sometimes far outside the frustum: clipping
+    std::vector<float> v;
+    for (int i = 0; i < 30 * 3; ++i)
+      for (int k = 0; k < 8; ++k) v.push_back(k < 3 ? uni(r, -spread, spread) : uni(r, 0, 1));
+    const Diff d = compareScene([&](GlApi& gl) {
+      gl.glClearDepth(0.5 + 0.5 * (seed % 2));
+      perspectiveSetup(gl);
+      gl.glEnable(GL_DEPTH_TEST);
+      gl.glDepthFunc(func);
+      if (cull) {
+        gl.glEnable(GL_CULL_FACE);
+        gl.glCullFace(cull == 1 ? GL_FRONT : cull == 2 ? GL_BACK : GL_FRONT_AND_BACK);
+      }
+      gl.glFrontFace(cw ? GL_CW : GL_CCW);
+      if (flat) gl.glShadeModel(GL_FLAT);
+      gl.glTranslatef(0, 0, -4);
+      gl.glBegin(GL_TRIANGLES);
+      for (size_t i = 0; i < v.size(); i += 8) {
+        gl.glColor4f(v[i + 3], v[i + 4], v[i + 5], v[i + 6]);
+        gl.glVertex3f(v[i], v[i + 1], v[i + 2]);
+      }
+      gl.glEnd();
+    });
+    EXPECT_IDENTICAL(d, "raster seed " << seed);
+  }
+}
+
+TEST_F(Differential, EveryPrimitiveImmediateArraysElements) {
+  static const GLenum modes[] = {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
+                                 GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
+  for (GLenum mode : modes)
+    for (int path = 0; path < 3; ++path)
+      for (int variant = 0; variant < 4; ++variant) {
+        std::mt19937 r(mode * 100u + path * 10u + variant);
+        const int n = 12;
+        std::vector<float> pos, col;
+        for (int i = 0; i < n; ++i) {
+          // A convex-ish ring so polygons and fans are sensible; strips zig-zag.
+          const float a = float(2 * M_PI * i / n);
+          const float rad = (i % 2 ? 0.9f : 0.6f) * (variant == 3 ? 1.6f : 1.0f);
+          pos.insert(pos.end(), {rad * std::cos(a) + uni(r, -0.05f, 0.05f), rad * std::sin(a), uni(r, -0.5f, 0.5f)});
+          col.insert(col.end(), {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1});
+        }
+        std::vector<GLushort> idx(n);
+        for (int i = 0; i < n; ++i) idx[size_t(i)] = GLushort(i);
+        const Diff d = compareScene([&](GlApi& gl) {
+          perspectiveSetup(gl);
+          gl.glTranslatef(0, 0, -3);
+          if (variant == 1) gl.glShadeModel(GL_FLAT);
+          if (variant == 2) {
+            gl.glPointSize(3);
+            gl.glLineWidth(2);
+          }
+          if (path == 0) {
+            gl.glBegin(mode);
+            for (int i = 0; i < n; ++i) {
+              gl.glColor4f(col[size_t(4 * i)], col[size_t(4 * i + 1)], col[size_t(4 * i + 2)], 1);
+              gl.glVertex3f(pos[size_t(3 * i)], pos[size_t(3 * i + 1)], pos[size_t(3 * i + 2)]);
+            }
+            gl.glEnd();
+          } else {
+            gl.glVertexPointer(3, GL_FLOAT, 0, pos.data());
+            gl.glColorPointer(4, GL_FLOAT, 0, col.data());
+            gl.glEnableClientState(GL_VERTEX_ARRAY);
+            gl.glEnableClientState(GL_COLOR_ARRAY);
+            if (path == 1)
+              gl.glDrawArrays(mode, 0, n);
+            else
+              gl.glDrawElements(mode, n, GL_UNSIGNED_SHORT, idx.data());
+          }
+        });
+        EXPECT_IDENTICAL(d, "mode " << mode << " path " << path << " variant " << variant);
+      }
+}
+
+TEST_F(Differential, BlendAlphaScissorMask) {
+  static const GLenum factors[] = {GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
+                                   GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,
+                                   GL_ONE_MINUS_DST_ALPHA, GL_SRC_ALPHA_SATURATE};
+  for (uint32_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937 r(seed);
+    const GLenum src = factors[pick(r, 11)];
+    GLenum dst = factors[pick(r, 10)];
+    const bool alphaTest = pick(r, 3) == 0;
+    const float ref = uni(r, 0, 1);
+    const bool scissor = pick(r, 2);
+    const bool mask = pick(r, 3) == 0;
+    const Diff d = compareScene([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      gl.glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+      gl.glClear(GL_COLOR_BUFFER_BIT);
+      gl.glTranslatef(0, 0, -3);
+      gl.glBegin(GL_TRIANGLES);
+      gl.glColor4f(1, 0, 0, 1);
+      gl.glVertex3f(-1, -1, 0);
+      gl.glColor4f(0, 1, 0, 0.5f);
+      gl.glVertex3f(1, -0.5f, 0);
+      gl.glColor4f(0, 0, 1, 0);
+      gl.glVertex3f(0, 1, 0);
+      gl.glEnd();
+      gl.glEnable(GL_BLEND);
+      gl.glBlendFunc(src, dst);
+      if (alphaTest) {
+        gl.glEnable(GL_ALPHA_TEST);
+        gl.glAlphaFunc(GL_GREATER, ref);
+      }
+      if (scissor) {
+        gl.glEnable(GL_SCISSOR_TEST);
+        gl.glScissor(10, 5, 40, 30);
+      }
+      if (mask) gl.glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+      gl.glBegin(GL_TRIANGLES);
+      gl.glColor4f(0.3f, 0.9f, 0.1f, 0.7f);
+      gl.glVertex3f(-1, 1, 0);
+      gl.glColor4f(0.9f, 0.2f, 0.6f, 0.2f);
+      gl.glVertex3f(-0.8f, -1, 0);
+      gl.glColor4f(0.5f, 0.5f, 0.9f, 0.9f);
+      gl.glVertex3f(1, 0.8f, 0);
+      gl.glEnd();
+    });
+    EXPECT_IDENTICAL(d, "blend seed " << seed << " src " << src << " dst " << dst);
+  }
+}
+
+TEST_F(Differential, PolygonModesAndOffset) {
+  for (int modeFront = 0; modeFront < 3; ++modeFront)
+    for (int modeBack = 0; modeBack < 3; ++modeBack)
+      for (int offset = 0; offset < 2; ++offset) {
+        static const GLenum modes[] = {GL_FILL, GL_LINE, GL_POINT};
+        const Diff d = compareScene([&](GlApi& gl) {
+          perspectiveSetup(gl);
+          gl.glEnable(GL_DEPTH_TEST);
+          gl.glTranslatef(0, 0, -3);
+          gl.glRotatef(35, 1, 0.3f, 0);
+          gl.glPolygonMode(GL_FRONT, modes[modeFront]);
+          gl.glPolygonMode(GL_BACK, modes[modeBack]);
+          if (offset) {
+            gl.glEnable(GL_POLYGON_OFFSET_FILL);
+            gl.glPolygonOffset(1.5f, 4);
+          }
+          gl.glColor4f(1, 1, 0, 1);
+          sphere(gl, 8, 6, 1.0f);
+        });
+        EXPECT_IDENTICAL(d, "polygon mode " << modeFront << "/" << modeBack << " offset " << offset);
+      }
+}
+
+TEST_F(Differential, UserClipPlanes) {
+  for (uint32_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937 r(seed);
+    const double eq0[4] = {uni(r, -1, 1), uni(r, -1, 1), uni(r, -1, 1), uni(r, -0.3f, 0.3f)};
+    const double eq1[4] = {uni(r, -1, 1), uni(r, -1, 1), uni(r, -1, 1), uni(r, -0.3f, 0.3f)};
+    const bool two = pick(r, 2);
+    const Diff d = compareScene([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      gl.glTranslatef(0, 0, -3);
+      gl.glClipPlane(GL_CLIP_PLANE0, eq0);
+      gl.glEnable(GL_CLIP_PLANE0);
+      if (two) {
+        gl.glClipPlane(GL_CLIP_PLANE3, eq1);
+        gl.glEnable(GL_CLIP_PLANE3);
+      }
+      gl.glRotatef(20, 0, 1, 0);
+      gl.glColor4f(0.2f, 0.9f, 0.4f, 1);
+      sphere(gl, 12, 8, 1.0f);
+    });
+    EXPECT_IDENTICAL(d, "clip planes seed " << seed);
+  }
+}
+
+// The reference reads a colour given only outside glBegin/glEnd as a constant
+// (no interpolation, no vertex clamp); a colour given per vertex is
+// interpolated perspective-correctly. 0.9 * 255 = 229.5 tells them apart.
+TEST_F(Differential, ConstantVersusPerVertexColor) {
+  for (int variant = 0; variant < 6; ++variant) {
+    const Diff d = compareScene([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      gl.glTranslatef(0, 0, -3);
+      gl.glRotatef(20, 0, 1, 0);
+      const float nan = std::nanf("");
+      if (variant == 4) gl.glColor4f(nan, 0.9f, 2.0f, 1);  // NaN -> 0, 2 -> 1 in the fragment stage
+      else gl.glColor4f(0.2f, 0.9f, 0.4f, 1);
+      if (variant == 5) gl.glShadeModel(GL_FLAT);
+      for (int i = 0; i < 8; ++i) {
+        const double t0 = M_PI * i / 8 - M_PI / 2, t1 = M_PI * (i + 1) / 8 - M_PI / 2;
+        gl.glBegin(variant == 3 ? GL_LINE_STRIP : GL_QUAD_STRIP);
+        for (int j = 0; j <= 12; ++j) {
+          const double p = 2 * M_PI * j / 12;
+          // variant 1: per-vertex colour; variant 2: per-vertex after the first strip only
+          if (variant == 1 || (variant == 2 && i > 0)) gl.glColor4f(0.2f, 0.9f, 0.4f, 1);
+          gl.glVertex3f(float(cos(t1) * cos(p)), float(sin(t1)), float(cos(t1) * sin(p)));
+          gl.glVertex3f(float(cos(t0) * cos(p)), float(sin(t0)), float(cos(t0) * sin(p)));
+        }
+        gl.glEnd();
+      }
+    });
+    EXPECT_GT(d.drawn, 50u) << "variant " << variant;
+    EXPECT_IDENTICAL(d, "constant colour variant " << variant);
+  }
+}
+
+}  // namespace
+}  // namespace fgl::diff

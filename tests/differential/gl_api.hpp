@@ -1,0 +1,111 @@
+// A table of GL / OSMesa entry points loaded from one libOSMesa.so.8, so a test
+// can drive the real Mesa and fixedgl side by side in one process (each library
+// is dlopen'ed RTLD_LOCAL: their gl* symbols never meet).
+#pragma once
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <string>
+
+#define FGL_DIFF_GL_FUNCTIONS(X)                                                          \
+  X(OSMesaContext, OSMesaCreateContextExt, GLenum, GLint, GLint, GLint, OSMesaContext)   \
+  X(GLboolean, OSMesaMakeCurrent, OSMesaContext, void*, GLenum, GLsizei, GLsizei)        \
+  X(void, OSMesaDestroyContext, OSMesaContext)                                           \
+  X(void, glBegin, GLenum)                                                               \
+  X(void, glEnd)                                                                         \
+  X(void, glVertex4f, GLfloat, GLfloat, GLfloat, GLfloat)                                \
+  X(void, glVertex3f, GLfloat, GLfloat, GLfloat)                                         \
+  X(void, glColor4f, GLfloat, GLfloat, GLfloat, GLfloat)                                 \
+  X(void, glColor4ub, GLubyte, GLubyte, GLubyte, GLubyte)                                \
+  X(void, glNormal3f, GLfloat, GLfloat, GLfloat)                                         \
+  X(void, glEnable, GLenum)                                                              \
+  X(void, glDisable, GLenum)                                                             \
+  X(void, glMatrixMode, GLenum)                                                          \
+  X(void, glLoadIdentity)                                                                \
+  X(void, glLoadMatrixf, const GLfloat*)                                                 \
+  X(void, glMultMatrixf, const GLfloat*)                                                 \
+  X(void, glTranslatef, GLfloat, GLfloat, GLfloat)                                       \
+  X(void, glRotatef, GLfloat, GLfloat, GLfloat, GLfloat)                                 \
+  X(void, glScalef, GLfloat, GLfloat, GLfloat)                                           \
+  X(void, glFrustum, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble)         \
+  X(void, glOrtho, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble, GLdouble)           \
+  X(void, glPushMatrix)                                                                  \
+  X(void, glPopMatrix)                                                                   \
+  X(void, glViewport, GLint, GLint, GLsizei, GLsizei)                                    \
+  X(void, glDepthRange, GLclampd, GLclampd)                                              \
+  X(void, glLightfv, GLenum, GLenum, const GLfloat*)                                     \
+  X(void, glLightf, GLenum, GLenum, GLfloat)                                             \
+  X(void, glLightModelfv, GLenum, const GLfloat*)                                        \
+  X(void, glLightModeli, GLenum, GLint)                                                  \
+  X(void, glMaterialfv, GLenum, GLenum, const GLfloat*)                                  \
+  X(void, glMaterialf, GLenum, GLenum, GLfloat)                                          \
+  X(void, glColorMaterial, GLenum, GLenum)                                               \
+  X(void, glShadeModel, GLenum)                                                          \
+  X(void, glCullFace, GLenum)                                                            \
+  X(void, glFrontFace, GLenum)                                                           \
+  X(void, glPolygonMode, GLenum, GLenum)                                                 \
+  X(void, glPolygonOffset, GLfloat, GLfloat)                                             \
+  X(void, glLineWidth, GLfloat)                                                          \
+  X(void, glPointSize, GLfloat)                                                          \
+  X(void, glLineStipple, GLint, GLushort)                                                \
+  X(void, glClipPlane, GLenum, const GLdouble*)                                          \
+  X(void, glDepthFunc, GLenum)                                                           \
+  X(void, glDepthMask, GLboolean)                                                        \
+  X(void, glClearDepth, GLclampd)                                                        \
+  X(void, glClearColor, GLclampf, GLclampf, GLclampf, GLclampf)                          \
+  X(void, glClear, GLbitfield)                                                           \
+  X(void, glColorMask, GLboolean, GLboolean, GLboolean, GLboolean)                       \
+  X(void, glAlphaFunc, GLenum, GLclampf)                                                 \
+  X(void, glBlendFunc, GLenum, GLenum)                                                   \
+  X(void, glScissor, GLint, GLint, GLsizei, GLsizei)                                     \
+  X(void, glVertexPointer, GLint, GLenum, GLsizei, const GLvoid*)                        \
+  X(void, glColorPointer, GLint, GLenum, GLsizei, const GLvoid*)                         \
+  X(void, glNormalPointer, GLenum, GLsizei, const GLvoid*)                               \
+  X(void, glEnableClientState, GLenum)                                                   \
+  X(void, glDisableClientState, GLenum)                                                  \
+  X(void, glDrawArrays, GLenum, GLint, GLsizei)                                          \
+  X(void, glDrawElements, GLenum, GLsizei, GLenum, const GLvoid*)                        \
+  X(void, glReadPixels, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, GLvoid*)         \
+  X(void, glFinish)                                                                      \
+  X(GLenum, glGetError)                                                                  \
+  X(void, glGetFloatv, GLenum, GLfloat*)                                                 \
+  X(void, glGetIntegerv, GLenum, GLint*)                                                 \
+  X(const GLubyte*, glGetString, GLenum)
+
+namespace fgl::diff {
+
+struct GlApi {
+#define FGL_DIFF_MEMBER(ret, name, ...) ret (*name)(__VA_ARGS__) = nullptr;
+  FGL_DIFF_GL_FUNCTIONS(FGL_DIFF_MEMBER)
+#undef FGL_DIFF_MEMBER
+  void* handle = nullptr;
+  std::string error;
+  // Loads every entry point from the libOSMesa at `path`; false (with error) on failure.
+  bool load(const std::string& path);
+};
+
+// Path of fixedgl's libOSMesa in this build and of the system (Mesa) one.
+const char* fixedglOsmesaPath();
+const char* mesaOsmesaPath();
+
+// One offscreen RGBA8 + Z24S8 context of either implementation.
+class Surface {
+ public:
+  Surface(GlApi& api, int width, int height);
+  ~Surface();
+  bool ok() const { return ctx_ != nullptr; }
+  void makeCurrent();
+  // Colour (RGBA8, GL row order) and depth (glReadPixels GL_UNSIGNED_INT).
+  const unsigned char* color() const { return color_.data(); }
+  std::basic_string<unsigned char> readColor();
+  std::basic_string<GLuint> readDepth();
+  GlApi& gl;
+  int width, height;
+
+ private:
+  OSMesaContext ctx_ = nullptr;
+  std::basic_string<unsigned char> color_;
+};
+
+}  // namespace fgl::diff
