@@ -32,7 +32,12 @@ struct ContextOptions {
   int depthBits = 24;           // 0 or 24 (16 and 32 are stored as 24)
   int stencilBits = 8;          // 0 or 8
   std::optional<Mode> mode;     // unset: modeFromEnvironment()
+  // Specialised kernels per pipeline key (default) or the generic ones, which
+  // must give identical pixels. Unset: FIXEDGL_KERNELS=generic selects generic.
+  std::optional<bool> specialisedKernels;
 };
+
+bool specialisedKernelsFromEnvironment();
 
 class Engine;
 

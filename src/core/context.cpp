@@ -26,6 +26,11 @@ Mode modeFromEnvironment() {
   return Mode::Reference;
 }
 
+bool specialisedKernelsFromEnvironment() {
+  const char* env = std::getenv("FIXEDGL_KERNELS");
+  return !(env && std::strcmp(env, "generic") == 0);
+}
+
 Context::Context(const ContextOptions& options) : engine_(std::make_unique<Engine>(options)) {}
 
 Context::~Context() {

@@ -82,6 +82,7 @@ struct DerivedState {
   FragmentState fragment;
   bool drawsNothing = false;
   Mode mode = Mode::Reference;
+  bool specialisedKernels = true;  // false: the generic kernels (FIXEDGL_KERNELS=generic)
   PipelineKey key;
 };
 

@@ -31,7 +31,10 @@ bool canMerge(GLenum mode, int previousCount) {
 Engine* currentEngine() { return tlsCurrent; }
 void setCurrentEngine(Engine* engine) { tlsCurrent = engine; }
 
-Engine::Engine(const ContextOptions& options) : options_(options), mode_(options.mode.value_or(modeFromEnvironment())) {
+Engine::Engine(const ContextOptions& options)
+    : options_(options),
+      mode_(options.mode.value_or(modeFromEnvironment())),
+      specialisedKernels_(options.specialisedKernels.value_or(specialisedKernelsFromEnvironment())) {
   fb_.hasDepth = options.depthBits > 0;
   fb_.hasStencil = options.stencilBits > 0;
   fb_.depthBits = fb_.hasDepth ? 24 : 0;
@@ -95,6 +98,7 @@ std::string Engine::pipelineKey() { return validate().key.toString(); }
 const DerivedState& Engine::validate() {
   if (!derivedValid_) {
     computeDerivedState(st_, fb_, mode_, derived_);
+    derived_.specialisedKernels = specialisedKernels_;
     derivedValid_ = true;
   }
   return derived_;
@@ -238,7 +242,7 @@ void Engine::processPendingVertices() {
   const DerivedState& d = validate();
   processed_.resize(batch_.size());
   processVertices(d, batchInputs(), batch_.data() + processedCount_, static_cast<int>(batch_.size() - processedCount_),
-                  processed_.data() + processedCount_, scratch_);
+                  processed_.data() + processedCount_, scratch_, specialisedKernels_);
   processedCount_ = batch_.size();
 }
 

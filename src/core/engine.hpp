@@ -157,6 +157,7 @@ class Engine {
 
   ContextOptions options_;
   Mode mode_;
+  bool specialisedKernels_ = true;
   GLState st_;
   Framebuffer fb_;
   GLenum error_ = GL_NO_ERROR;

@@ -242,7 +242,7 @@ void PrimitiveAssembler::setupAndShade(const ProcessedVertex& a, const Processed
   } else {
     ok = raster::setupTriangle(sa, sb, sc, ts, prim);
   }
-  if (ok) raster::shadePrimitive(prim, d_.fragment, fb_);
+  if (ok) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
 }
 
 void PrimitiveAssembler::line(const ProcessedVertex& a, const ProcessedVertex& b, bool resetStipple) {
@@ -260,16 +260,16 @@ void PrimitiveAssembler::rasterLine(const ProcessedVertex& a, const ProcessedVer
   if (d_.lineStipple) {
     raster::stippleLine(sa, sb, line_, resetStipple, stipple_, segments_);
     for (const auto& seg : segments_)
-      if (raster::setupLine(seg.v0, seg.v1, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
+      if (raster::setupLine(seg.v0, seg.v1, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
     return;
   }
-  if (raster::setupLine(sa, sb, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
+  if (raster::setupLine(sa, sb, line_, prim)) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
 }
 
 void PrimitiveAssembler::point(const ProcessedVertex& a) {
   if (a.clipMask != 0) return;  // points are clipped by their centre
   raster::RasterPrim prim;
-  if (raster::setupPoint(toSetup(a, false), d_.point, prim)) raster::shadePrimitive(prim, d_.fragment, fb_);
+  if (raster::setupPoint(toSetup(a, false), d_.point, prim)) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
 }
 
 }  // namespace fgl

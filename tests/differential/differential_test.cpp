@@ -46,23 +46,20 @@ struct Diff {
   int firstX = -1, firstY = -1;
 };
 
-Diff compareScene(const Scene& scene, int w = 64, int h = 64) {
-  Apis& a = apis();
+struct Frame {
+  std::basic_string<unsigned char> color;
+  std::basic_string<GLuint> depth;
+};
+
+Frame renderScene(GlApi& gl, const Scene& scene, int w, int h) {
+  Surface s(gl, w, h);
+  scene(gl);
+  return Frame{s.readColor(), s.readDepth()};
+}
+
+Diff compareFrames(const Frame& m, const Frame& f, int w, int h) {
   Diff d;
-  std::basic_string<unsigned char> cm, cf;
-  std::basic_string<GLuint> dm, df;
-  {
-    Surface s(a.mesa, w, h);
-    scene(a.mesa);
-    cm = s.readColor();
-    dm = s.readDepth();
-  }
-  {
-    Surface s(a.fixed, w, h);
-    scene(a.fixed);
-    cf = s.readColor();
-    df = s.readDepth();
-  }
+  const auto &cm = m.color, &cf = f.color;
   for (int i = 0; i < w * h; ++i) {
     bool differs = false;
     for (int c = 0; c < 4; ++c) {
@@ -72,7 +69,7 @@ Diff compareScene(const Scene& scene, int w = 64, int h = 64) {
     }
     if (differs) {
       if (std::getenv("FGL_DIFF_VERBOSE") && d.colorPixels < 8)
-        std::fprintf(stderr, "  (%d,%d) mesa %d %d %d %d fixedgl %d %d %d %d\n", i % w, i / w, cm[size_t(4 * i)],
+        std::fprintf(stderr, "  (%d,%d) first %d %d %d %d second %d %d %d %d\n", i % w, i / w, cm[size_t(4 * i)],
                      cm[size_t(4 * i + 1)], cm[size_t(4 * i + 2)], cm[size_t(4 * i + 3)], cf[size_t(4 * i)],
                      cf[size_t(4 * i + 1)], cf[size_t(4 * i + 2)], cf[size_t(4 * i + 3)]);
       ++d.colorPixels;
@@ -81,10 +78,28 @@ Diff compareScene(const Scene& scene, int w = 64, int h = 64) {
         d.firstY = i / w;
       }
     }
-    if (dm[size_t(i)] != df[size_t(i)]) ++d.depthPixels;
+    if (m.depth[size_t(i)] != f.depth[size_t(i)]) ++d.depthPixels;
     if (cm[size_t(4 * i)] != 0 || cm[size_t(4 * i + 1)] != 0 || cm[size_t(4 * i + 2)] != 0) ++d.drawn;
   }
   return d;
+}
+
+// The same scene on Mesa (llvmpipe) and on fixedgl.
+Diff compareScene(const Scene& scene, int w = 64, int h = 64) {
+  Apis& a = apis();
+  const Frame m = renderScene(a.mesa, scene, w, h);
+  const Frame f = renderScene(a.fixed, scene, w, h);
+  return compareFrames(m, f, w, h);
+}
+
+// The same scene on fixedgl with its specialised kernels and with the generic ones.
+Diff compareKernels(const Scene& scene, int w = 64, int h = 64) {
+  Apis& a = apis();
+  const Frame specialised = renderScene(a.fixed, scene, w, h);
+  setenv("FIXEDGL_KERNELS", "generic", 1);
+  const Frame generic = renderScene(a.fixed, scene, w, h);
+  unsetenv("FIXEDGL_KERNELS");
+  return compareFrames(specialised, generic, w, h);
 }
 
 #define EXPECT_IDENTICAL(diff, what)                                                                     \
@@ -436,6 +451,74 @@ TEST_F(Differential, ConstantVersusPerVertexColor) {
     });
     EXPECT_GT(d.drawn, 50u) << "variant " << variant;
     EXPECT_IDENTICAL(d, "constant colour variant " << variant);
+  }
+}
+
+// Every specialised kernel must give the generic kernel's exact pixels.
+TEST_F(Differential, SpecialisedKernelsMatchGeneric) {
+  int drawnScenes = 0;
+  for (uint32_t seed = 100; seed < 140; ++seed) {
+    const LightingConfig cfg{seed};
+    std::mt19937 r(seed);
+    const bool blend = pick(r, 2), depth = pick(r, 2), alpha = pick(r, 3) == 0;
+    const Diff d = compareKernels([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      if (depth) gl.glEnable(GL_DEPTH_TEST);
+      if (blend) {
+        gl.glEnable(GL_BLEND);
+        gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      }
+      if (alpha) {
+        gl.glEnable(GL_ALPHA_TEST);
+        gl.glAlphaFunc(GL_GEQUAL, 0.3f);
+      }
+      cfg.apply(gl);
+      gl.glTranslatef(0, 0, -4);
+      gl.glRotatef(30, 1, 1, 0);
+      gl.glColor4f(0.8f, 0.3f, 0.5f, 0.6f);
+      sphere(gl, 14, 9, 1.3f);
+    });
+    if (d.drawn > 100) ++drawnScenes;
+    EXPECT_IDENTICAL(d, "kernels seed " << seed);
+  }
+  EXPECT_GT(drawnScenes, 25);
+}
+
+// glMaterial between glBegin and glEnd changes the material from the next vertex on.
+TEST_F(Differential, MaterialInsideBeginEnd) {
+  for (int variant = 0; variant < 4; ++variant) {
+    const Diff d = compareScene([&](GlApi& gl) {
+      perspectiveSetup(gl);
+      gl.glEnable(GL_LIGHTING);
+      gl.glEnable(GL_LIGHT0);
+      const float pos[4] = {1, 2, 3, variant >= 2 ? 1.0f : 0.0f};
+      gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+      if (variant & 1) gl.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+      gl.glTranslatef(0, 0, -4);
+      gl.glRotatef(25, 1, 0.5f, 0);
+      std::mt19937 r(unsigned(variant) + 7u);
+      for (int i = 0; i < 6; ++i) {
+        const double t0 = M_PI * i / 6 - M_PI / 2, t1 = M_PI * (i + 1) / 6 - M_PI / 2;
+        gl.glBegin(GL_TRIANGLE_STRIP);
+        for (int j = 0; j <= 10; ++j) {
+          if (j % 3 == 0) {
+            const float dif[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+            const float spe[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+            gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, dif);
+            gl.glMaterialfv(GL_FRONT, GL_SPECULAR, spe);
+            gl.glMaterialf(GL_FRONT, GL_SHININESS, uni(r, 5, 60));
+          }
+          const double p = 2 * M_PI * j / 10;
+          gl.glNormal3f(float(cos(t1) * cos(p)), float(sin(t1)), float(cos(t1) * sin(p)));
+          gl.glVertex3f(float(cos(t1) * cos(p)), float(sin(t1)), float(cos(t1) * sin(p)));
+          gl.glNormal3f(float(cos(t0) * cos(p)), float(sin(t0)), float(cos(t0) * sin(p)));
+          gl.glVertex3f(float(cos(t0) * cos(p)), float(sin(t0)), float(cos(t0) * sin(p)));
+        }
+        gl.glEnd();
+      }
+    });
+    EXPECT_GT(d.drawn, 300u);
+    EXPECT_IDENTICAL(d, "material inside begin/end variant " << variant);
   }
 }
 
