@@ -19,6 +19,7 @@ add_library(fixedgl SHARED
   raster/shade.cpp
   raster/triangle_setup.cpp
   transform/matrix.cpp
+  vertex/exact_processor.cpp
   vertex/vertex_processor.cpp
 )
 target_include_directories(fixedgl

@@ -17,7 +17,7 @@
 namespace fgl {
 
 inline constexpr int kFrustumPlanes = 6;
-inline constexpr int kMaxUserPlanes = 6;
+inline constexpr int kMaxUserPlanes = 8;
 inline constexpr int kMaxClippedVertices = 3 + kFrustumPlanes + kMaxUserPlanes + 2;
 
 // Clip-test bits as the reference's vertex stage computes them.

@@ -4,6 +4,10 @@
 #include <cstring>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/matrix.hpp>
+
 #include "lighting/reference_math.hpp"
 #include "raster/shade.hpp"
 
@@ -147,6 +151,62 @@ void deriveLighting(GLState& st, DerivedState& d) {
   if (u.localViewer) d.needEyePosition = true;
 }
 
+void deriveExact(GLState& st, const Framebuffer& fb, DerivedState& d) {
+  ExactUniforms& u = d.exact;
+  const glm::dmat4& mv = st.transform.modelview.exactTop();
+  const glm::dmat4& proj = st.transform.projection.exactTop();
+  u.modelview = mv;
+  u.mvp = proj * mv;
+  u.normalMatrix = glm::inverseTranspose(glm::dmat3(mv));
+  // Rescale factor (spec §2.11.3): 1 / length of the third row of the inverse's upper 3x3.
+  const glm::dmat3 inv = glm::inverse(glm::dmat3(mv));
+  const double len = std::sqrt(inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2]);
+  u.rescale = len > 0.0 ? 1.0 / len : 1.0;
+  u.normalize = st.transform.normalize;
+  u.rescaleNormal = st.transform.rescaleNormal;
+  const LightingState& ls = st.lighting;
+  u.lighting = ls.enabled;
+  u.numLights = 0;
+  for (const Light& l : ls.lights) {
+    if (!l.enabled) continue;
+    ExactLight& L = u.lights[static_cast<size_t>(u.numLights++)];
+    L.position = l.eyePositionExact;
+    L.spotDirection = l.eyeSpotDirectionExact;
+    L.spot = l.spotCutoff != 180.0f;
+    // cos(90°) is exactly 0; std::cos(M_PI / 2) would leave 6e-17 and close the spec's cone.
+    L.cosCutoff = l.spotCutoff == 90.0f ? 0.0 : std::cos(double(l.spotCutoff) * M_PI / 180.0);
+    L.kc = l.constantAttenuation;
+    L.kl = l.linearAttenuation;
+    L.kq = l.quadraticAttenuation;
+    L.spotExponent = l.spotExponent;
+    L.ambient = glm::dvec3(l.ambient[0], l.ambient[1], l.ambient[2]);
+    L.diffuse = glm::dvec3(l.diffuse[0], l.diffuse[1], l.diffuse[2]);
+    L.specular = glm::dvec3(l.specular[0], l.specular[1], l.specular[2]);
+  }
+  auto toD = [](const Vec4& v) { return glm::dvec4(v[0], v[1], v[2], v[3]); };
+  u.modelAmbient = glm::dvec3(ls.modelAmbient[0], ls.modelAmbient[1], ls.modelAmbient[2]);
+  for (int f = 0; f < 2; ++f) {
+    const Material& m = ls.material[static_cast<size_t>(f)];
+    u.material[static_cast<size_t>(f)] = ExactMaterial{toD(m.ambient), toD(m.diffuse), toD(m.specular), toD(m.emission), m.shininess};
+    u.colorMaterial[f] = d.lightingUniforms.colorMaterial[f];
+  }
+  u.twoSide = ls.twoSide;
+  u.separateSpecular = ls.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  u.localViewer = ls.localViewer;
+  u.userPlaneMask = st.transform.clipPlanesEnabled;
+  const glm::dmat4 pinvT = glm::transpose(glm::inverse(proj));
+  for (int i = 0; i < kMaxUserPlanes; ++i)
+    u.userPlanes[static_cast<size_t>(i)] = pinvT * st.transform.eyeClipPlanesExact[static_cast<size_t>(i)];
+  const ViewportState& vp = st.viewport;
+  u.sx = 0.5 * vp.width;
+  u.tx = 0.5 * vp.width + vp.x;
+  u.sy = -0.5 * vp.height;
+  u.ty = fb.height - (0.5 * vp.height + vp.y);
+  u.sz = 0.5 * (vp.farVal - vp.nearVal);
+  u.tz = 0.5 * (vp.nearVal + vp.farVal);
+  u.clampVertexColor = st.clampVertexColor;
+}
+
 }  // namespace
 
 std::string PipelineKey::toString() const {
@@ -269,6 +329,14 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   d.point.size = rs.pointSize;
   d.point.numVaryings = d.numVaryings;
   d.point.perspectiveMask = d.perspectiveMask;
+
+  if (mode == Mode::Exact) {
+    if (!d.lighting) d.lightingUniforms = LightingUniforms{};
+    if (st.lighting.colorMaterialEnabled && !d.lighting) {
+      // colour-material bits are only derived with lighting; exact mode needs none then.
+    }
+    deriveExact(st, fb, d);
+  }
 
   PipelineKey& k = d.key;
   k = PipelineKey{};

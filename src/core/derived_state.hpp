@@ -19,6 +19,7 @@
 #include "raster/triangle_setup.hpp"
 #include "state/gl_state.hpp"
 #include "transform/viewport.hpp"
+#include "vertex/exact_processor.hpp"
 
 namespace fgl {
 
@@ -81,6 +82,7 @@ struct DerivedState {
   uint32_t perspectiveMask = 0;
   FragmentState fragment;
   bool drawsNothing = false;
+  ExactUniforms exact;            // exact mode only
   Mode mode = Mode::Reference;
   bool specialisedKernels = true;  // false: the generic kernels (FIXEDGL_KERNELS=generic)
   PipelineKey key;

@@ -241,8 +241,12 @@ void Engine::processPendingVertices() {
   if (processedCount_ >= batch_.size()) return;
   const DerivedState& d = validate();
   processed_.resize(batch_.size());
-  processVertices(d, batchInputs(), batch_.data() + processedCount_, static_cast<int>(batch_.size() - processedCount_),
-                  processed_.data() + processedCount_, scratch_, specialisedKernels_);
+  const int count = static_cast<int>(batch_.size() - processedCount_);
+  if (mode_ == Mode::Exact)
+    processVerticesExact(d.exact, batchInputs(), batch_.data() + processedCount_, count, processed_.data() + processedCount_);
+  else
+    processVertices(d, batchInputs(), batch_.data() + processedCount_, count, processed_.data() + processedCount_,
+                    scratch_, specialisedKernels_);
   processedCount_ = batch_.size();
 }
 

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/mat3x3.hpp>
+
 #include "core/engine.hpp"
 
 namespace fgl {
@@ -46,6 +48,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
       float out[4];
       st_.transform.modelview.top().transformPoint(p, out);
       l.eyePosition = {out[0], out[1], out[2], out[3]};
+      l.eyePositionExact = st_.transform.modelview.exactTop() * glm::dvec4(p[0], p[1], p[2], p[3]);
       return;
     }
     case GL_SPOT_DIRECTION: {
@@ -55,6 +58,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
       float out[3];
       mv.transformDirection(p, out);
       l.eyeSpotDirection = {out[0], out[1], out[2]};
+      l.eyeSpotDirectionExact = glm::dmat3(st_.transform.modelview.exactTop()) * glm::dvec3(p[0], p[1], p[2]);
       return;
     }
     case GL_SPOT_EXPONENT:

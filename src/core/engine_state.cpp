@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
 #include "core/engine.hpp"
 
 namespace fgl {
@@ -130,6 +133,7 @@ void Engine::loadIdentity() {
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().setIdentity();
+  currentStack().exactTop() = glm::dmat4(1.0);
 }
 
 void Engine::loadMatrix(const float m[16]) {
@@ -137,6 +141,7 @@ void Engine::loadMatrix(const float m[16]) {
   if (!m) return;
   beforeStateChange();
   currentStack().top().load(m);
+  currentStack().exactTop() = glm::dmat4(glm::make_mat4(m));
 }
 
 void Engine::multMatrix(const float m[16]) {
@@ -144,24 +149,30 @@ void Engine::multMatrix(const float m[16]) {
   if (!m) return;
   beforeStateChange();
   currentStack().top().multiply(m);
+  currentStack().exactTop() *= glm::dmat4(glm::make_mat4(m));
 }
 
 void Engine::translate(float x, float y, float z) {
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().translate(x, y, z);
+  currentStack().exactTop() = glm::translate(currentStack().exactTop(), glm::dvec3(x, y, z));
 }
 
 void Engine::rotate(float angle, float x, float y, float z) {
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().rotate(angle, x, y, z);
+  const glm::dvec3 axis(x, y, z);
+  if (glm::length(axis) > 0.0)
+    currentStack().exactTop() = glm::rotate(currentStack().exactTop(), glm::radians(double(angle)), glm::normalize(axis));
 }
 
 void Engine::scale(float x, float y, float z) {
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().scale(x, y, z);
+  currentStack().exactTop() = glm::scale(currentStack().exactTop(), glm::dvec3(x, y, z));
 }
 
 void Engine::frustum(double l, double r, double b, double t, double n, double f) {
@@ -175,6 +186,7 @@ void Engine::frustum(double l, double r, double b, double t, double n, double f)
   }
   beforeStateChange();
   currentStack().top().frustum(fl, fr, fb, ft, fn, ff);
+  currentStack().exactTop() *= glm::frustum(l, r, b, t, n, f);
 }
 
 void Engine::ortho(double l, double r, double b, double t, double n, double f) {
@@ -187,6 +199,7 @@ void Engine::ortho(double l, double r, double b, double t, double n, double f) {
   }
   beforeStateChange();
   currentStack().top().ortho(fl, fr, fb, ft, fn, ff);
+  currentStack().exactTop() *= glm::ortho(l, r, b, t, n, f);
 }
 
 void Engine::pushMatrix() {
@@ -200,6 +213,7 @@ void Engine::pushMatrix() {
   // The reference analyses the matrix being pushed.
   s.top().analyse();
   s.entries.push_back(s.top());
+  s.exact.push_back(s.exactTop());
 }
 
 void Engine::popMatrix() {
@@ -211,6 +225,7 @@ void Engine::popMatrix() {
   }
   beforeStateChange();
   s.entries.pop_back();
+  s.exact.pop_back();
 }
 
 void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
@@ -245,6 +260,9 @@ void Engine::clipPlane(GLenum plane, const double eq[4]) {
   const float* inv = mv.inverse();
   const float e[4] = {static_cast<float>(eq[0]), static_cast<float>(eq[1]), static_cast<float>(eq[2]),
                       static_cast<float>(eq[3])};
+  // Exact mode: the plane times the inverse modelview, in double.
+  st_.transform.eyeClipPlanesExact[plane - GL_CLIP_PLANE0] =
+      glm::transpose(glm::inverse(st_.transform.modelview.exactTop())) * glm::dvec4(eq[0], eq[1], eq[2], eq[3]);
   auto& out = st_.transform.eyeClipPlanes[plane - GL_CLIP_PLANE0];
   for (int i = 0; i < 4; ++i)
     out[static_cast<size_t>(i)] = e[0] * inv[4 * i] + e[1] * inv[4 * i + 1] + e[2] * inv[4 * i + 2] + e[3] * inv[4 * i + 3];

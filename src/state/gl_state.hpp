@@ -10,6 +10,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
 #include "transform/matrix.hpp"
 
 namespace fgl {
@@ -18,18 +22,26 @@ using Vec4 = std::array<float, 4>;
 using Vec3 = std::array<float, 3>;
 
 inline constexpr int kMaxLights = 8;
-inline constexpr int kMaxClipPlanes = 6;
+inline constexpr int kMaxClipPlanes = 8;  // what the reference reports
 inline constexpr int kModelviewStackDepth = 32;
 inline constexpr int kProjectionStackDepth = 32;
 inline constexpr int kTextureStackDepth = 10;
 inline constexpr int kMaxViewportDim = 16384;
 
+// Each entry holds the reference's float matrix and, for the exact mode, the
+// same transform composed in double precision with the spec's formulas.
 struct MatrixStack {
   std::vector<Matrix> entries;
+  std::vector<glm::dmat4> exact;
   int maxDepth;
-  explicit MatrixStack(int depth) : entries(1), maxDepth(depth) { entries.reserve(static_cast<size_t>(depth)); }
+  explicit MatrixStack(int depth) : entries(1), exact(1, glm::dmat4(1.0)), maxDepth(depth) {
+    entries.reserve(static_cast<size_t>(depth));
+    exact.reserve(static_cast<size_t>(depth));
+  }
   Matrix& top() { return entries.back(); }
   const Matrix& top() const { return entries.back(); }
+  glm::dmat4& exactTop() { return exact.back(); }
+  const glm::dmat4& exactTop() const { return exact.back(); }
 };
 
 struct TransformState {
@@ -40,6 +52,7 @@ struct TransformState {
   bool normalize = false;
   bool rescaleNormal = false;
   std::array<std::array<float, 4>, kMaxClipPlanes> eyeClipPlanes{};  // stored in eye space at glClipPlane time
+  std::array<glm::dvec4, kMaxClipPlanes> eyeClipPlanesExact{};
   uint32_t clipPlanesEnabled = 0;
 };
 
@@ -54,6 +67,8 @@ struct Light {
   Vec4 specular{0, 0, 0, 1};  // light 0: (1,1,1,1)
   Vec4 eyePosition{0, 0, 1, 0};      // transformed by the modelview at glLight time
   Vec3 eyeSpotDirection{0, 0, -1};   // likewise (upper 3x3)
+  glm::dvec4 eyePositionExact{0, 0, 1, 0};  // the same, in double precision (exact mode)
+  glm::dvec3 eyeSpotDirectionExact{0, 0, -1};
   float spotExponent = 0;
   float spotCutoff = 180;
   float cosCutoff = -1;  // cosf(cutoff) clamped to >= 0 as the reference keeps it

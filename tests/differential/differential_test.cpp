@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <memory>
 #include <random>
@@ -520,6 +522,207 @@ TEST_F(Differential, MaterialInsideBeginEnd) {
     EXPECT_GT(d.drawn, 300u);
     EXPECT_IDENTICAL(d, "material inside begin/end variant " << variant);
   }
+}
+
+// ---------------------------------------------------------------- modes
+
+// Renders one frame on fixedgl in the given FIXEDGL_MODE.
+Frame renderFixedInMode(const char* mode, const Scene& scene, int w = 64, int h = 64) {
+  setenv("FIXEDGL_MODE", mode, 1);
+  Frame f = renderScene(apis().fixed, scene, w, h);
+  unsetenv("FIXEDGL_MODE");
+  return f;
+}
+
+// A lit point at the centre of an orthographic view: the pixel it draws is its
+// vertex colour, so a test can read the lighting result directly.
+struct LitPoint {
+  std::function<void(GlApi&)> setupLights;
+  float normal[3] = {0, 0, 1};
+  float position[3] = {0, 0, 0};  // eye space (the modelview is identity)
+  void operator()(GlApi& gl) const {
+    gl.glClearColor(0, 0, 0, 0);
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.glMatrixMode(GL_PROJECTION);
+    gl.glLoadIdentity();
+    gl.glOrtho(-2, 2, -2, 2, -10, 10);
+    gl.glMatrixMode(GL_MODELVIEW);
+    gl.glLoadIdentity();
+    gl.glEnable(GL_LIGHTING);
+    setupLights(gl);
+    gl.glBegin(GL_POINTS);
+    gl.glNormal3f(normal[0], normal[1], normal[2]);
+    gl.glVertex3f(position[0], position[1], position[2]);
+    gl.glEnd();
+  }
+};
+
+// The pixel a LitPoint at eye-space (x, y) draws into (ortho -2..2 over 64 pixels).
+std::array<int, 4> pointPixel(const Frame& f, const LitPoint& p, int w = 64) {
+  const int px = int(std::floor((p.position[0] + 2.0f) / 4.0f * float(w)));
+  const int py = int(std::floor((p.position[1] + 2.0f) / 4.0f * float(w)));
+  const size_t i = (size_t(py) * size_t(w) + size_t(px)) * 4;
+  return {f.color[i], f.color[i + 1], f.color[i + 2], f.color[i + 3]};
+}
+
+int unorm8(double c) { return int(std::nearbyint(std::clamp(c, 0.0, 1.0) * 255.0)); }
+
+struct HardCase {
+  const char* name;
+  LitPoint scene;
+  double specRed;  // the spec's value of the red channel (from its equations, in double)
+};
+
+// Cases where Mesa deviates from the spec: default mode must match Mesa,
+// spec mode the spec's equations (research/spec-and-hard-cases.md §4.2).
+std::vector<HardCase> hardCases() {
+  std::vector<HardCase> cases;
+  {  // shininess 0 with an attenuated light: the spec's specular term is 1 * att, Mesa's nl^nl * att
+    HardCase c{"shininess 0, attenuated", {}, 0};
+    c.scene.setupLights = [](GlApi& gl) {
+      gl.glEnable(GL_LIGHT0);
+      const float pos[4] = {0, 0.8660254f, 0.5f, 0};  // nl = 0.5
+      const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1};
+      gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+      gl.glLightfv(GL_LIGHT0, GL_DIFFUSE, black);
+      gl.glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+      gl.glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 2.0f);  // ignored for a directional light
+      gl.glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 89.0f);          // spot makes it "attenuated" in Mesa's key
+      const float dir[3] = {0, -0.8660254f, -0.5f};
+      gl.glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+      gl.glMaterialfv(GL_FRONT, GL_SPECULAR, white);
+      gl.glMaterialfv(GL_FRONT, GL_AMBIENT, black);
+      gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, black);
+      const float amb[4] = {0, 0, 0, 1};
+      gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    };
+    c.specRed = 1.0;  // spot = 1 (on axis, exponent 0), specular = 0^0... = 1 since n.l > 0
+    cases.push_back(c);
+  }
+  {  // pow(0, 0): front shininess 0 but a non-zero back shininess forces the full LIT, with n.l > 0, n.h < 0
+    HardCase c{"pow(0,0): n.l > 0, n.h < 0", {}, 0};
+    c.scene.normal[0] = 1;
+    c.scene.normal[2] = 0;
+    c.scene.position[0] = 1;
+    c.scene.position[2] = -1;
+    c.scene.setupLights = [](GlApi& gl) {
+      gl.glEnable(GL_LIGHT0);
+      const float pos[4] = {0.1f, 0, 0.995f, 0};  // n.l = 0.1
+      const float black[4] = {0, 0, 0, 1}, white[4] = {1, 1, 1, 1};
+      gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+      gl.glLightfv(GL_LIGHT0, GL_DIFFUSE, black);
+      gl.glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+      gl.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+      gl.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);  // eye to the -x side: h leans away from n
+      gl.glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+      gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, black);
+      gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, black);
+      gl.glMaterialf(GL_FRONT, GL_SHININESS, 0.0f);
+      gl.glMaterialf(GL_BACK, GL_SHININESS, 10.0f);
+      const float amb[4] = {0, 0, 0, 1};
+      gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    };
+    c.specRed = 1.0;  // (n ⊙ h)^0 = 0^0 = 1, and f = 1 because n.l > 0
+    cases.push_back(c);
+  }
+  {  // spot cutoff 90, exponent 0, vertex exactly perpendicular to the spot axis
+    HardCase c{"spot cutoff 90 boundary", {}, 0};
+    c.scene.setupLights = [](GlApi& gl) {
+      gl.glEnable(GL_LIGHT0);
+      const float pos[4] = {0, 0, 1, 1};  // positional, at distance 1 above the vertex
+      const float dir[3] = {1, 0, 0};     // perpendicular to the light-vertex direction
+      const float white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
+      gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+      gl.glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
+      gl.glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 90.0f);
+      gl.glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+      gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, white);
+      gl.glMaterialfv(GL_FRONT, GL_AMBIENT, black);
+      const float amb[4] = {0, 0, 0, 1};
+      gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    };
+    c.specRed = 1.0;  // inside the closed cone, 0^0 = 1, n.l = 1
+    cases.push_back(c);
+  }
+  {  // light exactly at the vertex with attenuation: Mesa computes NaN (white), the spec 1/kc
+    HardCase c{"attenuated light at the vertex", {}, 0};
+    c.scene.setupLights = [](GlApi& gl) {
+      gl.glEnable(GL_LIGHT0);
+      const float pos[4] = {0, 0, 0, 1};
+      const float white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
+      gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+      gl.glLightfv(GL_LIGHT0, GL_AMBIENT, white);
+      gl.glLightfv(GL_LIGHT0, GL_DIFFUSE, black);
+      gl.glLightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 2.0f);
+      gl.glMaterialfv(GL_FRONT, GL_AMBIENT, white);
+      gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, black);
+      const float amb[4] = {0, 0, 0, 1};
+      gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    };
+    c.specRed = 0.5;  // ambient only, att = 1/kc
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+TEST_F(Differential, HardCasesDefaultMatchesMesaSpecMatchesEquations) {
+  for (const HardCase& c : hardCases()) {
+    const Frame mesa = renderScene(apis().mesa, c.scene, 64, 64);
+    const Frame def = renderFixedInMode("default", c.scene);
+    const Frame spec = renderFixedInMode("spec", c.scene);
+    const Frame exact = renderFixedInMode("exact", c.scene);
+    const auto m = pointPixel(mesa, c.scene), d = pointPixel(def, c.scene);
+    const auto sp = pointPixel(spec, c.scene), ex = pointPixel(exact, c.scene);
+    EXPECT_EQ(d, m) << c.name << ": default mode must reproduce Mesa";
+    EXPECT_NE(m[0], unorm8(c.specRed)) << c.name << ": expected a case where Mesa deviates from the spec";
+    EXPECT_EQ(sp[0], unorm8(c.specRed)) << c.name << ": spec mode must follow the spec";
+    EXPECT_EQ(ex[0], unorm8(c.specRed)) << c.name << ": exact mode must follow the spec";
+    std::printf("%-34s mesa %3d  default %3d  spec %3d  exact %3d  (spec equations: %3d)\n", c.name, m[0], d[0],
+                sp[0], ex[0], unorm8(c.specRed));
+  }
+}
+
+// Away from the quirks, the exact (double) mode and the reference agree to
+// within 1 step on nearly every pixel: that residue is float rounding.
+TEST_F(Differential, ExactModeCloseToReference) {
+  size_t pixels = 0, over1 = 0;
+  int maxDelta = 0;
+  for (uint32_t seed = 200; seed < 230; ++seed) {
+    const Scene scene = [&](GlApi& gl) {
+      std::mt19937 r(seed);
+      perspectiveSetup(gl);
+      gl.glEnable(GL_DEPTH_TEST);
+      gl.glEnable(GL_LIGHTING);
+      for (int i = 0; i < 2; ++i) {
+        const GLenum L = GL_LIGHT0 + GLenum(i);
+        gl.glEnable(L);
+        const float pos[4] = {uni(r, -3, 3), uni(r, -3, 3), uni(r, 1, 4), float(pick(r, 2))};
+        const float col[4] = {uni(r, 0.2f, 1), uni(r, 0.2f, 1), uni(r, 0.2f, 1), 1};
+        gl.glLightfv(L, GL_POSITION, pos);
+        gl.glLightfv(L, GL_DIFFUSE, col);
+        gl.glLightfv(L, GL_SPECULAR, col);
+      }
+      const float spec[4] = {0.6f, 0.6f, 0.6f, 1};
+      gl.glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+      gl.glMaterialf(GL_FRONT, GL_SHININESS, uni(r, 2, 100));
+      gl.glTranslatef(0, 0, -4);
+      sphere(gl, 16, 10, 1.2f);
+    };
+    const Frame mesa = renderScene(apis().mesa, scene, 64, 64);
+    const Frame exact = renderFixedInMode("exact", scene);
+    for (size_t i = 0; i < mesa.color.size(); ++i) {
+      const int d = std::abs(int(mesa.color[i]) - int(exact.color[i]));
+      maxDelta = std::max(maxDelta, d);
+      if (d > 1) ++over1;
+      ++pixels;
+    }
+  }
+  std::printf("exact vs llvmpipe: %zu channel values, %zu differ by more than 1, max delta %d\n", pixels, over1,
+              maxDelta);
+  // Tolerance: coverage is identical (same raster), so only colour rounding of
+  // float vs double lighting remains; allow 1 step plus a 1e-4 fraction of
+  // outliers (edge pixels where depth ties resolve differently).
+  EXPECT_LE(over1, pixels / 10000);
 }
 
 }  // namespace

@@ -71,7 +71,61 @@
   X(GLenum, glGetError)                                                                  \
   X(void, glGetFloatv, GLenum, GLfloat*)                                                 \
   X(void, glGetIntegerv, GLenum, GLint*)                                                 \
-  X(const GLubyte*, glGetString, GLenum)
+  X(const GLubyte*, glGetString, GLenum)                                                 \
+  X(GLboolean, glIsEnabled, GLenum)                                                      \
+  X(void, glGetBooleanv, GLenum, GLboolean*)                                             \
+  X(void, glGetDoublev, GLenum, GLdouble*)                                               \
+  X(void, glGetLightfv, GLenum, GLenum, GLfloat*)                                        \
+  X(void, glGetLightiv, GLenum, GLenum, GLint*)                                          \
+  X(void, glGetMaterialfv, GLenum, GLenum, GLfloat*)                                     \
+  X(void, glGetMaterialiv, GLenum, GLenum, GLint*)                                       \
+  X(void, glGetClipPlane, GLenum, GLdouble*)                                             \
+  X(void, glGetPointerv, GLenum, GLvoid**)                                               \
+  X(void, glHint, GLenum, GLenum)                                                        \
+  X(void, glPixelStorei, GLenum, GLint)                                                  \
+  X(void, glPixelStoref, GLenum, GLfloat)                                                \
+  X(void, glLighti, GLenum, GLenum, GLint)                                               \
+  X(void, glLightiv, GLenum, GLenum, const GLint*)                                       \
+  X(void, glLightModelf, GLenum, GLfloat)                                                \
+  X(void, glLightModeliv, GLenum, const GLint*)                                          \
+  X(void, glMateriali, GLenum, GLenum, GLint)                                            \
+  X(void, glMaterialiv, GLenum, GLenum, const GLint*)                                    \
+  X(void, glLoadMatrixd, const GLdouble*)                                                \
+  X(void, glMultMatrixd, const GLdouble*)                                                \
+  X(void, glRotated, GLdouble, GLdouble, GLdouble, GLdouble)                             \
+  X(void, glTranslated, GLdouble, GLdouble, GLdouble)                                    \
+  X(void, glScaled, GLdouble, GLdouble, GLdouble)                                        \
+  X(void, glColor3b, GLbyte, GLbyte, GLbyte)                                             \
+  X(void, glColor4b, GLbyte, GLbyte, GLbyte, GLbyte)                                     \
+  X(void, glColor3ub, GLubyte, GLubyte, GLubyte)                                         \
+  X(void, glColor3s, GLshort, GLshort, GLshort)                                          \
+  X(void, glColor4s, GLshort, GLshort, GLshort, GLshort)                                 \
+  X(void, glColor3us, GLushort, GLushort, GLushort)                                      \
+  X(void, glColor4us, GLushort, GLushort, GLushort, GLushort)                            \
+  X(void, glColor3i, GLint, GLint, GLint)                                                \
+  X(void, glColor4i, GLint, GLint, GLint, GLint)                                         \
+  X(void, glColor3ui, GLuint, GLuint, GLuint)                                            \
+  X(void, glColor4ui, GLuint, GLuint, GLuint, GLuint)                                    \
+  X(void, glColor3f, GLfloat, GLfloat, GLfloat)                                          \
+  X(void, glColor4d, GLdouble, GLdouble, GLdouble, GLdouble)                             \
+  X(void, glNormal3b, GLbyte, GLbyte, GLbyte)                                            \
+  X(void, glNormal3s, GLshort, GLshort, GLshort)                                         \
+  X(void, glNormal3i, GLint, GLint, GLint)                                               \
+  X(void, glNormal3d, GLdouble, GLdouble, GLdouble)                                      \
+  X(void, glTexCoord4f, GLfloat, GLfloat, GLfloat, GLfloat)                              \
+  X(void, glEdgeFlag, GLboolean)                                                         \
+  X(void, glVertex2f, GLfloat, GLfloat)                                                  \
+  X(void, glRectf, GLfloat, GLfloat, GLfloat, GLfloat)                                   \
+  X(void, glTexCoordPointer, GLint, GLenum, GLsizei, const GLvoid*)                      \
+  X(void, glEdgeFlagPointer, GLsizei, const GLvoid*)                                     \
+  X(void, glIndexPointer, GLenum, GLsizei, const GLvoid*)                                \
+  X(void, glInterleavedArrays, GLenum, GLsizei, const GLvoid*)                           \
+  X(void, glArrayElement, GLint)                                                         \
+  X(void, glStencilFunc, GLenum, GLint, GLuint)                                          \
+  X(void, glStencilOp, GLenum, GLenum, GLenum)                                           \
+  X(void, glStencilMask, GLuint)                                                         \
+  X(void, glClearStencil, GLint)                                                         \
+  X(void, glFlush)
 
 namespace fgl::diff {
 
