@@ -14,4 +14,5 @@ run build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 echo "== sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
 run build-asan -DCMAKE_BUILD_TYPE=Debug -DFIXEDGL_SANITIZE=ON -DFIXEDGL_BUILD_BENCH=OFF

@@ -34,4 +34,13 @@ if(SYSTEM_OSMESA)
   target_link_libraries(differential_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
   add_dependencies(differential_test fixedgl_osmesa)
   gtest_discover_tests(differential_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
+
+  # GL errors and queryable state after each call, fixedgl against Mesa.
+  add_executable(state_test differential/state_test.cpp differential/gl_api.cpp)
+  target_compile_definitions(state_test PRIVATE
+    FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"
+    MESA_OSMESA_PATH="/usr/lib/x86_64-linux-gnu/libOSMesa.so.8")
+  target_link_libraries(state_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
+  add_dependencies(state_test fixedgl_osmesa)
+  gtest_discover_tests(state_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
 endif()

@@ -22,9 +22,23 @@ enum KernelFlag : int {
   kLocalViewer = 1 << 4,
   kTwoSide = 1 << 5,
   kSeparate = 1 << 6,
-  kFlagCount = 1 << 7,
+  kNoSpecular = 1 << 7,  // the light's specular products are zero: skip the half vector and pow
+  kFlagCount = 1 << 8,
 };
 constexpr int kRuntimeFlags = -1;
+
+// Skipping the specular term is exact only when its weight is finite: the LIT
+// weight is always in [0, 1], but a spot/attenuation factor may be NaN/Inf and
+// NaN * 0 must still reach the colour.
+bool hasNoSpecular(const LightingUniforms& u, const LightUniforms& l) {
+  if (l.spot || (l.attenuated && !l.directional)) return false;
+  for (int face = 0; face < (u.twoSide ? 2 : 1); ++face) {
+    if (u.colorMaterial[face] & kCmSpecular) return false;
+    for (int c = 0; c < 3; ++c)
+      if (l.productSpecular[face][c] != 0.0f) return false;
+  }
+  return true;
+}
 
 int flagsFor(const LightingUniforms& u, const LightUniforms& l) {
   int f = 0;
@@ -35,6 +49,7 @@ int flagsFor(const LightingUniforms& u, const LightUniforms& l) {
   if (u.localViewer) f |= kLocalViewer;
   if (u.twoSide) f |= kTwoSide;
   if (u.separateSpecular) f |= kSeparate;
+  if (hasNoSpecular(u, l)) f |= kNoSpecular;
   return f;
 }
 
@@ -68,9 +83,9 @@ inline void product(const float* light, const float* precomputed, bool fromColor
 
 // One face's contribution of one light: the accumulation order of the generated
 // program (ambient, then diffuse, then specular; unfused mul + add each).
-inline void accumulateFace(LightingMode mode, bool attenuated, bool shininessZero, float att, float nl, float nh,
-                           float exponent, const float amb[3], const float diff[3], const float spec[3], float* acc0,
-                           float* acc1) {
+inline void accumulateFace(LightingMode mode, bool attenuated, bool shininessZero, bool noSpecular, float att,
+                           float nl, float nh, float exponent, const float amb[3], const float diff[3],
+                           const float spec[3], float* acc0, float* acc1) {
   float y, z;
   if (attenuated) {
     // LIT then scale all of it by att; the ambient weight is 1*att = att.
@@ -79,7 +94,7 @@ inline void accumulateFace(LightingMode mode, bool attenuated, bool shininessZer
     for (int c = 0; c < 3; ++c) acc0[c] = att * amb[c] + acc0[c];
   } else if (!shininessZero) {
     y = maxNanOther(nl, 0.0f);
-    z = litSpecular(mode, nl, nh, exponent);
+    z = noSpecular ? 0.0f : litSpecular(mode, nl, nh, exponent);
     for (int c = 0; c < 3; ++c) acc0[c] = amb[c] + acc0[c];
   } else {
     // Degenerate LIT: specular weight 1 whenever the light faces the surface.
@@ -88,6 +103,7 @@ inline void accumulateFace(LightingMode mode, bool attenuated, bool shininessZer
     for (int c = 0; c < 3; ++c) acc0[c] = amb[c] + acc0[c];
   }
   for (int c = 0; c < 3; ++c) acc0[c] = y * diff[c] + acc0[c];
+  if (noSpecular) return;  // z * 0 + acc1 == acc1 for the finite z of an unweighted light
   for (int c = 0; c < 3; ++c) acc1[c] = z * spec[c] + acc1[c];
 }
 
@@ -101,6 +117,7 @@ void lightKernel(const LightingUniforms& u, const LightUniforms& L, const Lighti
   const bool localViewer = flags & kLocalViewer;
   const bool twoSide = flags & kTwoSide;
   const bool separate = flags & kSeparate;
+  const bool noSpecular = flags & kNoSpecular;
   const LightingMode mode = u.mode;
   const bool anyColorMaterial = (u.colorMaterial[0] | u.colorMaterial[1]) != 0;
 
@@ -147,7 +164,7 @@ void lightKernel(const LightingUniforms& u, const LightUniforms& L, const Lighti
     const bool weighted = spot || attenuated;
 
     float half[3] = {0, 0, 0};
-    if (!shininessZero) {
+    if (!shininessZero && !noSpecular) {
       if (localViewer) {
         const float* e = b.eye[v];
         const float eyeLen = rsq(dot3s(e, e));
@@ -173,7 +190,7 @@ void lightKernel(const LightingUniforms& u, const LightUniforms& L, const Lighti
     const float nl = dot3s(n, vp);
     // With shininess zero the program writes nl to every component of its dot
     // register, so nh and the exponent both read nl (the reference's nl^nl quirk).
-    const float nh = shininessZero ? nl : dot3s(n, half);
+    const float nh = (shininessZero || noSpecular) ? nl : dot3s(n, half);
     float exponentFront = shininessZero ? nl : u.shininess[0];
     float exponentBack = shininessZero ? -nl : u.shininess[1];
     if (mode == LightingMode::Spec && shininessZero) exponentFront = exponentBack = 0.0f;
@@ -187,11 +204,9 @@ void lightKernel(const LightingUniforms& u, const LightUniforms& L, const Lighti
       product(L.specular, L.productSpecular[face], cm & kCmSpecular, color, spec);
       float* acc0 = face == 0 ? b.front0[v] : b.back0[v];
       float* acc1 = separate ? (face == 0 ? b.front1[v] : b.back1[v]) : acc0;
-      const float sign = face == 0 ? 1.0f : -1.0f;
       const float faceNl = face == 0 ? nl : -nl;
       const float faceNh = face == 0 ? nh : -nh;
-      (void)sign;
-      accumulateFace(mode, weighted, shininessZero && !weighted ? true : false, att, faceNl, faceNh,
+      accumulateFace(mode, weighted, shininessZero, noSpecular, att, faceNl, faceNh,
                      face == 0 ? exponentFront : exponentBack, amb, diff, spec, acc0, acc1);
     }
   }
@@ -251,6 +266,7 @@ std::string describeLightKernels(const LightingUniforms& u) {
     s += L.directional ? "dir" : "pos";
     if (L.spot) s += "+spot";
     if (L.attenuated && !L.directional) s += "+att";
+    if (hasNoSpecular(u, L)) s += "-nospec";
   }
   return s.empty() ? "none" : s;
 }

@@ -1,0 +1,75 @@
+/* conf_scene.h — the conformance suite's scene registration format (C11).
+ *
+ * A scene is a plain C function of legacy GL 1.x calls (no fixedgl API). The
+ * same object files are linked into the reference runner (system OSMesa,
+ * llvmpipe) and into the fixedgl runner (fixedgl's libOSMesa), so both sides
+ * send bit-identical arguments to GL.
+ *
+ * Registration: every file scenes/<group>.c defines
+ *
+ *     const conf_scene conf_scenes_<group>[] = {
+ *         { .name = "light_ambient", .width = 128, .height = 128,
+ *           .draw = draw_ambient, .desc = "ambient only: ..." },
+ *         { .name = "sphere_flat", .width = 256, .height = 256, .frames = 2,
+ *           .draw = draw_sphere_flat, .desc = "...",
+ *           .tol = { 1, 20 }, .tol_reason = "one line: why 1 step on 20 px" },
+ *         CONF_END
+ *     };
+ *
+ * and CMake generates the list that joins all groups (registry.c.in).
+ *
+ *  - width/height: the OSMesa buffer size (1..1024).
+ *  - frames: number of frames (0 means 1). draw() is called with frame =
+ *    0..frames-1 in order, once for the captured images and again for each
+ *    timing repetition, so draw() must set all the state it relies on
+ *    (start with conf_clear()), i.e. a frame must not depend on the previous one.
+ *  - tol: { max channel delta, max pixels over that delta }; {0,0} (bit-exact)
+ *    by default. Any wider tolerance needs .tol_reason (the runner rejects
+ *    the registry otherwise). depth_tol / depth_tol_reason: the same for the
+ *    24-bit depth values.
+ *  - The clear colour used for "coverage mismatch" counting (a pixel equal to
+ *    the clear colour on exactly one side) is recorded by the runner from
+ *    GL_COLOR_CLEAR_VALUE after the frame, so scenes just call glClearColor.
+ *  - mesa_note: optional; where Mesa is known to deviate from the GL spec on
+ *    this scene, say how (shown in the report as "Mesa deviates").
+ */
+#ifndef CONF_SCENE_H
+#define CONF_SCENE_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct conf_tolerance {
+    int delta;  /* max per-channel |difference| that is accepted */
+    int pixels; /* max number of pixels whose difference exceeds delta */
+} conf_tolerance;
+
+typedef struct conf_scene {
+    const char *name;
+    int width, height;
+    int frames; /* 0 -> 1 */
+    void (*draw)(int frame, int width, int height);
+    const char *desc;
+    conf_tolerance tol;
+    const char *tol_reason;
+    conf_tolerance depth_tol;
+    const char *depth_tol_reason;
+    const char *mesa_note;
+} conf_scene;
+
+#define CONF_END { 0 }
+
+/* The joined registry (generated registry.c): NULL-terminated list of groups. */
+typedef struct conf_group {
+    const char *name;
+    const conf_scene *scenes; /* terminated by an entry with name == NULL */
+} conf_group;
+
+extern const conf_group conf_groups[];
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,628 @@
+// conf_check — one conformance scene, end to end (this is what each CTest test runs).
+//
+//  1. runs the reference runner (system OSMesa, GALLIUM_DRIVER=llvmpipe, mode reference),
+//     the fixedgl runner (if there is one) and, as a non-gating second opinion, the
+//     reference runner again with GALLIUM_DRIVER=softpipe; each in its own process, so
+//     no GL library is ever loaded into this process (it links OpenImageIO only);
+//  2. reads the PNGs back with OpenImageIO (oiio:UnassociatedAlpha=1) and checks them
+//     against the raw bytes the runner wrote (PNG round trip must be lossless);
+//  3. compares fixedgl against OSMesa per frame: OIIO::ImageBufAlgo::compare plus its
+//     own counts (max channel delta, pixels differing at all, pixels over the scene's
+//     tolerance, coverage mismatches, PSNR) and the same for the 24-bit depth values;
+//     writes amplified difference heat maps;
+//  4. writes <work>/<scene>/result.txt and prints one progress line.
+//
+// Exit: 0 bit-exact or within tolerance; 1 FAIL; 77 SKIP (no fixedgl runner); 2 ERROR
+// (harness/reference problem: the reference refused, crashed, or disagrees with itself).
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "kv.hpp"
+
+extern char **environ;
+
+namespace fs = std::filesystem;
+using conf::KV;
+
+namespace {
+
+struct Options {
+    std::string scene, work, ref, fgl;
+    bool softpipe = true;
+    int reps = 5, sp_reps = 2;
+    int timeout_s = 120;
+    bool tol_override = false, dtol_override = false;
+    int tol_d = 0, tol_p = 0, dtol_d = 0, dtol_p = 0;
+    std::string perturb;
+    std::vector<std::string> fgl_env;  // KEY=VALUE for the fixedgl runner only
+    std::string fgl_label = "fixedgl";
+};
+
+struct RunResult {
+    bool ran = false;
+    int exit_code = -1;
+    int signal = 0;
+    bool timed_out = false;
+    std::string log;  // path of stdout+stderr
+    std::string dir;
+    KV meta;
+    bool ok() const { return ran && exit_code == 0 && meta.loaded; }
+    std::string describe() const {
+        if (!ran) return "could not start";
+        if (timed_out) return "timed out";
+        if (signal) return std::string("crashed (") + strsignal(signal) + ")";
+        if (exit_code == 3) return "refused (wrong renderer/library, see log)";
+        if (exit_code != 0) return "exit code " + std::to_string(exit_code);
+        if (!meta.loaded) return "no meta.txt";
+        return "ok";
+    }
+};
+
+std::string last_lines(const std::string &path, int n) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    std::string l;
+    while (std::getline(in, l)) lines.push_back(l);
+    std::string r;
+    for (size_t i = lines.size() > (size_t)n ? lines.size() - n : 0; i < lines.size(); ++i) r += lines[i] + " | ";
+    if (r.size() > 3) r.resize(r.size() - 3);
+    return r;
+}
+
+RunResult spawn(const std::string &exe, const std::vector<std::string> &args, const std::vector<std::string> &env_set,
+                const std::vector<std::string> &env_unset, const std::string &dir, int timeout_s) {
+    RunResult r;
+    r.dir = dir;
+    r.log = dir + ".log";
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    fs::create_directories(fs::path(dir).parent_path(), ec);
+
+    std::vector<std::string> envs;
+    for (char **e = environ; *e; ++e) {
+        std::string s = *e;
+        std::string key = s.substr(0, s.find('='));
+        bool drop = std::find(env_unset.begin(), env_unset.end(), key) != env_unset.end();
+        for (const std::string &kv : env_set)
+            if (kv.substr(0, kv.find('=')) == key) drop = true;
+        if (!drop) envs.push_back(s);
+    }
+    for (const std::string &kv : env_set) envs.push_back(kv);
+    std::vector<char *> envp, argv;
+    for (std::string &s : envs) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    std::vector<std::string> a = args;
+    a.insert(a.begin(), exe);
+    for (std::string &s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, r.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    pid_t pid = 0;
+    int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) return r;
+    r.ran = true;
+    auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    for (;;) {
+        pid_t w = waitpid(pid, &status, WNOHANG);
+        if (w == pid) break;
+        if (w < 0) return r;
+        if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(timeout_s)) {
+            kill(pid, SIGKILL);  // our own child, by pid
+            waitpid(pid, &status, 0);
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    r.meta = KV::load(dir + "/meta.txt");
+    return r;
+}
+
+struct Image {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgba;  // top row first
+    std::vector<uint32_t> depth;      // top row first
+    OIIO::ImageBuf buf;
+    std::string error;
+};
+
+bool read_file(const std::string &path, std::vector<unsigned char> &out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
+
+Image load_frame(const std::string &dir, int f) {
+    Image im;
+    std::string base = dir + "/f" + std::to_string(f);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    im.buf = OIIO::ImageBuf(base + ".png", 0, 0, nullptr, &config);
+    if (!im.buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
+        im.error = "cannot read " + base + ".png: " + im.buf.geterror();
+        return im;
+    }
+    const OIIO::ImageSpec &sp = im.buf.spec();
+    if (sp.nchannels != 4) {
+        im.error = base + ".png: expected 4 channels";
+        return im;
+    }
+    im.w = sp.width;
+    im.h = sp.height;
+    im.rgba.assign((size_t)im.w * im.h * 4, 0);
+    im.buf.get_pixels(OIIO::ROI(0, im.w, 0, im.h, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, im.rgba.data());
+    std::vector<unsigned char> raw;
+    if (!read_file(base + ".rgba", raw) || raw != im.rgba) {
+        im.error = base + ".png does not round-trip through OIIO (premultiplied alpha?) against " + base + ".rgba";
+        return im;
+    }
+    std::vector<unsigned char> z;
+    if (!read_file(base + ".z24", z) || z.size() < 16 || std::memcmp(z.data(), "CONFZ24", 8) != 0) {
+        im.error = "cannot read " + base + ".z24";
+        return im;
+    }
+    auto u32 = [&](size_t o) {
+        return (uint32_t)z[o] | (uint32_t)z[o + 1] << 8 | (uint32_t)z[o + 2] << 16 | (uint32_t)z[o + 3] << 24;
+    };
+    if ((int)u32(8) != im.w || (int)u32(12) != im.h || z.size() != 16 + (size_t)im.w * im.h * 4) {
+        im.error = base + ".z24: size mismatch";
+        return im;
+    }
+    im.depth.resize((size_t)im.w * im.h);
+    for (size_t i = 0; i < im.depth.size(); ++i) im.depth[i] = u32(16 + i * 4);
+    return im;
+}
+
+struct Stats {
+    int max_delta = 0;
+    long long diff = 0, over = 0, cov = 0, cov_a_only = 0, cov_b_only = 0;
+    double mse = 0.0, psnr = INFINITY;
+    long long dmax = 0, ddiff = 0, dover = 0;
+    double dpsnr = INFINITY;
+    // OIIO cross-check
+    double oiio_max = 0, oiio_psnr = 0, oiio_mean = 0, oiio_rms = 0;
+    long long oiio_fail = 0;
+    bool oiio_agrees = true;
+    bool size_ok = true;
+    int worst_x = -1, worst_y = -1;        // first pixel with the max delta (top row = 0)
+    unsigned worst_a[4] = {0, 0, 0, 0}, worst_b[4] = {0, 0, 0, 0};
+};
+
+// a = candidate (fixedgl / softpipe), b = reference; clear = reference clear colour
+Stats compare(const Image &a, const Image &b, const unsigned clear[4], int tol, int dtol,
+              std::vector<unsigned char> *heat, std::vector<unsigned char> *zheat) {
+    Stats s;
+    if (a.w != b.w || a.h != b.h) {
+        s.size_ok = false;
+        return s;
+    }
+    const size_t n = (size_t)a.w * a.h;
+    double sq = 0;
+    if (heat) heat->assign(n * 3, 0);
+    if (zheat) zheat->assign(n * 3, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const unsigned char *pa = &a.rgba[i * 4], *pb = &b.rgba[i * 4];
+        int d = 0;
+        for (int c = 0; c < 4; ++c) {
+            int dc = std::abs((int)pa[c] - (int)pb[c]);
+            d = std::max(d, dc);
+            sq += (double)dc * dc;
+        }
+        bool ca = true, cb = true;
+        for (int c = 0; c < 4; ++c) {
+            ca = ca && pa[c] == clear[c];
+            cb = cb && pb[c] == clear[c];
+        }
+        bool cov = ca != cb;
+        if (d) ++s.diff;
+        if (d > tol) ++s.over;
+        if (cov) {
+            ++s.cov;
+            if (cb) ++s.cov_a_only; else ++s.cov_b_only;
+        }
+        if (d > s.max_delta) {
+            s.max_delta = d;
+            s.worst_x = (int)(i % (size_t)a.w);
+            s.worst_y = (int)(i / (size_t)a.w);
+            for (int c = 0; c < 4; ++c) {
+                s.worst_a[c] = pa[c];
+                s.worst_b[c] = pb[c];
+            }
+        }
+        if (heat) {
+            unsigned char *o = &(*heat)[i * 3];
+            if (cov && cb) { o[0] = 0; o[1] = 230; o[2] = 255; }          // drawn only by candidate: cyan
+            else if (cov) { o[0] = 255; o[1] = 0; o[2] = 255; }           // drawn only by reference: magenta
+            else if (d == 0) {                                           // equal: dim grey context
+                int l = (pb[0] * 3 + pb[1] * 6 + pb[2]) / 10;
+                unsigned char g = (unsigned char)(24 + l / 4);
+                o[0] = o[1] = o[2] = g;
+            } else if (d == 1) { o[0] = 40; o[1] = 110; o[2] = 255; }     // 1 step: blue
+            else if (d <= 3) { o[0] = 0; o[1] = 200; o[2] = 60; }         // 2..3: green
+            else if (d <= 15) { o[0] = 255; o[1] = 220; o[2] = 0; }       // 4..15: yellow
+            else { o[0] = 255; o[1] = 30; o[2] = 0; }                     // 16+: red
+        }
+        long long dz = std::llabs((long long)a.depth[i] - (long long)b.depth[i]);
+        if (dz) ++s.ddiff;
+        if (dz > dtol) ++s.dover;
+        s.dmax = std::max(s.dmax, dz);
+        if (zheat) {
+            unsigned char *o = &(*zheat)[i * 3];
+            if (dz == 0) {
+                unsigned char g = (unsigned char)(20 + (b.depth[i] >> 19));
+                o[0] = o[1] = o[2] = g;
+            } else if (dz == 1) { o[0] = 40; o[1] = 110; o[2] = 255; }
+            else if (dz <= 16) { o[0] = 0; o[1] = 200; o[2] = 60; }
+            else if (dz <= 4096) { o[0] = 255; o[1] = 220; o[2] = 0; }
+            else { o[0] = 255; o[1] = 30; o[2] = 0; }
+        }
+    }
+    s.mse = sq / (double)(n * 4);
+    s.psnr = s.mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / s.mse) : INFINITY;
+    double dsq = 0;
+    for (size_t i = 0; i < n; ++i) {
+        double dz = ((double)a.depth[i] - (double)b.depth[i]) / 16777215.0;
+        dsq += dz * dz;
+    }
+    dsq /= (double)n;
+    s.dpsnr = dsq > 0 ? 10.0 * std::log10(1.0 / dsq) : INFINITY;
+
+    // OIIO's own comparison as a cross-check of the counts above.
+    float thr = ((float)tol + 0.5f) / 255.0f;
+    OIIO::ImageBufAlgo::CompareResults cr = OIIO::ImageBufAlgo::compare(a.buf, b.buf, thr, thr);
+    s.oiio_max = cr.maxerror * 255.0;
+    s.oiio_psnr = cr.PSNR;
+    s.oiio_mean = cr.meanerror * 255.0;
+    s.oiio_rms = cr.rms_error * 255.0;
+    s.oiio_fail = (long long)cr.nfail;
+    // (cr.error is not a harness error: OIIO 2.4 sets it whenever some value failed.)
+    s.oiio_agrees = (long long)std::lround(s.oiio_max) == s.max_delta && s.oiio_fail == s.over;
+    return s;
+}
+
+bool write_rgb_png(const std::string &path, int w, int h, const std::vector<unsigned char> &rgb) {
+    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+    OIIO::ImageBuf ib(spec, const_cast<unsigned char *>(rgb.data()));
+    return ib.write(path);
+}
+
+// The report shows images without alpha (what a window would show); the comparison
+// itself always covers all four channels.
+void write_view(const Image &im, const std::string &path) {
+    std::vector<unsigned char> rgb((size_t)im.w * im.h * 3);
+    for (size_t i = 0; i < (size_t)im.w * im.h; ++i)
+        for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = im.rgba[i * 4 + c];
+    write_rgb_png(path, im.w, im.h, rgb);
+}
+
+std::string fmt_psnr(double p) {
+    if (std::isinf(p)) return "inf";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", p);
+    return b;
+}
+
+void put_stats(KV &kv, const std::string &pre, const Stats &s) {
+    kv.set(pre + "max_delta", s.max_delta);
+    kv.set(pre + "diff_pixels", s.diff);
+    kv.set(pre + "over_pixels", s.over);
+    kv.set(pre + "cov_mismatch", s.cov);
+    kv.set(pre + "cov_candidate_only", s.cov_a_only);
+    kv.set(pre + "cov_reference_only", s.cov_b_only);
+    kv.set(pre + "psnr", fmt_psnr(s.psnr));
+    kv.set(pre + "depth_max_delta", s.dmax);
+    kv.set(pre + "depth_diff_pixels", s.ddiff);
+    kv.set(pre + "depth_over_pixels", s.dover);
+    kv.set(pre + "depth_psnr", fmt_psnr(s.dpsnr));
+    kv.setf(pre + "oiio_maxerror", s.oiio_max, "%.3f");
+    kv.setf(pre + "oiio_meanerror", s.oiio_mean, "%.6f");
+    kv.setf(pre + "oiio_rms", s.oiio_rms, "%.6f");
+    kv.set(pre + "oiio_psnr", fmt_psnr(s.oiio_psnr));
+    kv.set(pre + "oiio_nfail", s.oiio_fail);
+    kv.set(pre + "oiio_agrees", s.oiio_agrees ? 1 : 0);
+    if (s.worst_x >= 0) {
+        char b[128];
+        std::snprintf(b, sizeof b, "(%d,%d) candidate %u,%u,%u,%u reference %u,%u,%u,%u", s.worst_x, s.worst_y, s.worst_a[0],
+                      s.worst_a[1], s.worst_a[2], s.worst_a[3], s.worst_b[0], s.worst_b[1], s.worst_b[2], s.worst_b[3]);
+        kv.set(pre + "worst_pixel", b);
+    }
+}
+
+struct Accum {
+    Stats total;
+    bool any = false;
+    void add(const Stats &s) {
+        Stats &t = total;
+        if (s.max_delta > t.max_delta) {
+            t.worst_x = s.worst_x;
+            t.worst_y = s.worst_y;
+            std::copy(s.worst_a, s.worst_a + 4, t.worst_a);
+            std::copy(s.worst_b, s.worst_b + 4, t.worst_b);
+        }
+        t.max_delta = std::max(t.max_delta, s.max_delta);
+        t.diff += s.diff; t.over += s.over; t.cov += s.cov;
+        t.cov_a_only += s.cov_a_only; t.cov_b_only += s.cov_b_only;
+        t.psnr = any ? std::min(t.psnr, s.psnr) : s.psnr;
+        t.dmax = std::max(t.dmax, s.dmax);
+        t.ddiff += s.ddiff; t.dover += s.dover;
+        t.dpsnr = any ? std::min(t.dpsnr, s.dpsnr) : s.dpsnr;
+        t.oiio_max = std::max(t.oiio_max, s.oiio_max);
+        t.oiio_psnr = any ? std::min(t.oiio_psnr, s.oiio_psnr) : s.oiio_psnr;
+        t.oiio_mean = std::max(t.oiio_mean, s.oiio_mean);
+        t.oiio_rms = std::max(t.oiio_rms, s.oiio_rms);
+        t.oiio_fail += s.oiio_fail;
+        t.oiio_agrees = t.oiio_agrees && s.oiio_agrees;
+        any = true;
+    }
+};
+
+bool parse_pair(const std::string &s, int &a, int &b) { return std::sscanf(s.c_str(), "%d/%d", &a, &b) == 2; }
+
+int usage() {
+    std::fprintf(stderr,
+                 "usage: conf_check --scene NAME --work DIR --ref RUNNER [--fgl RUNNER] [--softpipe 0|1]\n"
+                 "                  [--reps N] [--sp-reps N] [--timeout S]\n"
+                 "  harness self-tests only: [--tol D/P] [--depth-tol D/P] [--perturb SPEC]\n"
+                 "                           [--fgl-env KEY=VALUE]... [--fgl-label TEXT]\n");
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
+        if (a == "--scene") o.scene = next();
+        else if (a == "--work") o.work = next();
+        else if (a == "--ref") o.ref = next();
+        else if (a == "--fgl") o.fgl = next();
+        else if (a == "--softpipe") o.softpipe = next() != "0";
+        else if (a == "--reps") o.reps = std::atoi(next().c_str());
+        else if (a == "--sp-reps") o.sp_reps = std::atoi(next().c_str());
+        else if (a == "--timeout") o.timeout_s = std::atoi(next().c_str());
+        else if (a == "--tol") o.tol_override = parse_pair(next(), o.tol_d, o.tol_p);
+        else if (a == "--depth-tol") o.dtol_override = parse_pair(next(), o.dtol_d, o.dtol_p);
+        else if (a == "--perturb") o.perturb = next();
+        else if (a == "--fgl-env") o.fgl_env.push_back(next());
+        else if (a == "--fgl-label") o.fgl_label = next();
+        else return usage();
+    }
+    if (o.scene.empty() || o.work.empty() || o.ref.empty()) return usage();
+    if (const char *e = std::getenv("CONF_SOFTPIPE")) o.softpipe = std::string(e) != "0";
+    if (const char *e = std::getenv("CONF_REPS")) o.reps = std::max(1, std::atoi(e));
+    if (o.fgl == "none" || o.fgl == "-") o.fgl.clear();
+
+    const std::string sdir = o.work + "/" + o.scene;
+    std::error_code ec;
+    fs::create_directories(sdir, ec);
+    for (auto &e : fs::directory_iterator(sdir, ec)) {
+        std::string n = e.path().filename().string();
+        if (n.rfind("heat_", 0) == 0 || n.rfind("zheat_", 0) == 0 || n.rfind("spheat_", 0) == 0 || n == "result.txt")
+            fs::remove(e.path(), ec);
+    }
+
+    KV res;
+    res.set("scene", o.scene);
+    res.set("status", "ERROR");
+    res.set("reason", "conf_check did not finish");
+    res.save(sdir + "/result.txt");
+
+    auto finish = [&](const std::string &status, const std::string &reason, int code, const std::string &line) {
+        res.set("status", status);
+        res.set("reason", reason);
+        res.save(sdir + "/result.txt");
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+        return code;
+    };
+    char namebuf[64];
+    std::snprintf(namebuf, sizeof namebuf, "%-28s", o.scene.c_str());
+    const std::string tag = std::string("[conf] ") + namebuf;
+
+    // ---- 1. run the sides -------------------------------------------------------------
+    RunResult ref = spawn(o.ref, {"--scene", o.scene, "--mode", "reference", "--out", sdir + "/osmesa", "--reps",
+                                  std::to_string(o.reps)},
+                          {"GALLIUM_DRIVER=llvmpipe"}, {"CONF_PERTURB"}, sdir + "/osmesa", o.timeout_s);
+    if (!ref.ok()) {
+        std::string why = "reference runner " + ref.describe() + ": " + last_lines(ref.log, 3);
+        return finish("ERROR", why, 2, tag + " ERROR  " + why);
+    }
+    for (auto &[k, v] : ref.meta.m) res.set("ref." + k, v);
+
+    RunResult fgl;
+    bool have_fgl = !o.fgl.empty();
+    if (have_fgl) {
+        std::vector<std::string> env = o.fgl_env;
+        std::vector<std::string> unset;
+        // Negative control: --perturb (or CONF_PERTURB in this environment) reaches the fixedgl
+        // runner only; only the self-test runner (system OSMesa stand-in) acts on it.
+        if (!o.perturb.empty()) env.push_back("CONF_PERTURB=" + o.perturb);
+        fgl = spawn(o.fgl, {"--scene", o.scene, "--mode", "fixedgl", "--out", sdir + "/fixedgl", "--reps",
+                            std::to_string(o.reps)},
+                    env, unset, sdir + "/fixedgl", o.timeout_s);
+        for (auto &[k, v] : fgl.meta.m) res.set("fgl." + k, v);
+    }
+    RunResult sp;
+    if (o.softpipe) {
+        sp = spawn(o.ref, {"--scene", o.scene, "--mode", "softpipe", "--out", sdir + "/softpipe", "--reps",
+                           std::to_string(std::max(1, o.sp_reps))},
+                   {"GALLIUM_DRIVER=softpipe"}, {"CONF_PERTURB"}, sdir + "/softpipe", o.timeout_s);
+        for (auto &[k, v] : sp.meta.m) res.set("sp." + k, v);
+        res.set("sp.run", sp.ok() ? "ok" : sp.describe());
+    }
+    res.set("fgl_label", o.fgl_label);
+    for (const char *k : {"group", "desc", "width", "height", "frames", "tol_reason", "depth_tol_reason", "mesa_note"})
+        res.set(k, ref.meta.get(k));
+
+    int tol_d = (int)ref.meta.integer("tol_delta"), tol_p = (int)ref.meta.integer("tol_pixels");
+    int dtol_d = (int)ref.meta.integer("depth_tol_delta"), dtol_p = (int)ref.meta.integer("depth_tol_pixels");
+    if (o.tol_override) { tol_d = o.tol_d; tol_p = o.tol_p; res.set("tol_reason", "override (harness self-test)"); }
+    if (o.dtol_override) { dtol_d = o.dtol_d; dtol_p = o.dtol_p; res.set("depth_tol_reason", "override (harness self-test)"); }
+    res.set("tol_delta", tol_d); res.set("tol_pixels", tol_p);
+    res.set("depth_tol_delta", dtol_d); res.set("depth_tol_pixels", dtol_p);
+    const int nframes = (int)ref.meta.integer("frames", 1);
+    const double ref_ms = ref.meta.num("ms_median");
+
+    // ---- 2. load images ----------------------------------------------------------------
+    std::vector<Image> ref_img, fgl_img, sp_img;
+    std::vector<std::array<unsigned, 4>> clear;
+    for (int f = 0; f < nframes; ++f) {
+        ref_img.push_back(load_frame(ref.dir, f));
+        if (!ref_img.back().error.empty())
+            return finish("ERROR", ref_img.back().error, 2, tag + " ERROR  " + ref_img.back().error);
+        write_view(ref_img.back(), ref.dir + "/view_f" + std::to_string(f) + ".png");
+        std::array<unsigned, 4> c{0, 0, 0, 0};
+        std::sscanf(ref.meta.get("f" + std::to_string(f) + ".clear_rgba8").c_str(), "%u,%u,%u,%u", &c[0], &c[1], &c[2], &c[3]);
+        clear.push_back(c);
+    }
+    if (ref.meta.integer("repeat_identical", 1) != 1) {
+        std::string why = "reference is not repeatable (frame " + ref.meta.get("repeat_mismatch_frame") +
+                          " differs on repetition): the scene leaks state between frames";
+        return finish("ERROR", why, 2, tag + " ERROR  " + why);
+    }
+    for (int f = 0; f < nframes; ++f) {
+        std::string fe = ref.meta.get("f" + std::to_string(f) + ".gl_error", "0x0000");
+        if (fe != "0x0000") {
+            std::string why = "reference raised GL error " + fe + " in frame " + std::to_string(f) + " (scene bug)";
+            return finish("ERROR", why, 2, tag + " ERROR  " + why);
+        }
+    }
+
+    // softpipe second opinion (never gates)
+    std::string sp_line;
+    if (o.softpipe && sp.ok()) {
+        Accum acc;
+        for (int f = 0; f < nframes; ++f) {
+            sp_img.push_back(load_frame(sp.dir, f));
+            if (!sp_img.back().error.empty()) { sp_line = "softpipe: " + sp_img.back().error; break; }
+            write_view(sp_img.back(), sp.dir + "/view_f" + std::to_string(f) + ".png");
+            std::vector<unsigned char> heat;
+            Stats s = compare(sp_img[f], ref_img[f], clear[f].data(), tol_d, dtol_d, &heat, nullptr);
+            acc.add(s);
+            put_stats(res, "f" + std::to_string(f) + ".sp_vs_ref.", s);
+            write_rgb_png(sdir + "/spheat_f" + std::to_string(f) + ".png", ref_img[f].w, ref_img[f].h, heat);
+        }
+        if (sp_line.empty()) {
+            put_stats(res, "sp_vs_ref.", acc.total);
+            sp_line = "softpipe: max " + std::to_string(acc.total.max_delta) + " diff " + std::to_string(acc.total.diff) +
+                      " cov " + std::to_string(acc.total.cov);
+        }
+    } else if (o.softpipe) {
+        sp_line = "softpipe: " + sp.describe();
+    }
+
+    if (!have_fgl) {
+        char b[128];
+        std::snprintf(b, sizeof b, "osmesa %.3f ms", ref_ms);
+        return finish("SKIP", "no fixedgl runner (target fixedgl_osmesa not built)", 77,
+                      tag + " SKIP (no fixedgl side)   " + b + "   " + sp_line);
+    }
+    if (!fgl.ok()) {
+        std::string why = o.fgl_label + " runner " + fgl.describe() + ": " + last_lines(fgl.log, 3);
+        return finish("FAIL", why, 1, tag + " FAIL  " + why);
+    }
+
+    // ---- 3. fixedgl vs OSMesa ------------------------------------------------------------
+    Accum acc, acc_sp;
+    std::vector<std::string> problems;
+    bool frames_pass = true;
+    for (int f = 0; f < nframes; ++f) {
+        const std::string fs_ = "f" + std::to_string(f);
+        fgl_img.push_back(load_frame(fgl.dir, f));
+        if (!fgl_img.back().error.empty()) {
+            std::string why = fgl_img.back().error;
+            return finish("FAIL", why, 1, tag + " FAIL  " + why);
+        }
+        write_view(fgl_img.back(), fgl.dir + "/view_" + fs_ + ".png");
+        std::vector<unsigned char> heat, zheat;
+        Stats s = compare(fgl_img[f], ref_img[f], clear[f].data(), tol_d, dtol_d, &heat, &zheat);
+        if (!s.size_ok) {
+            std::string why = "image size differs";
+            return finish("FAIL", why, 1, tag + " FAIL  " + why);
+        }
+        put_stats(res, fs_ + ".cmp.", s);
+        acc.add(s);
+        write_rgb_png(sdir + "/heat_" + fs_ + ".png", fgl_img[f].w, fgl_img[f].h, heat);
+        if (s.ddiff) write_rgb_png(sdir + "/zheat_" + fs_ + ".png", fgl_img[f].w, fgl_img[f].h, zheat);
+        res.set(fs_ + ".cmp.pass", (s.over <= tol_p && s.dover <= dtol_p) ? 1 : 0);
+        if (s.over > tol_p || s.dover > dtol_p) frames_pass = false;
+        if (!s.oiio_agrees) problems.push_back("OIIO compare disagrees with own counts in frame " + std::to_string(f));
+        std::string fe = fgl.meta.get(fs_ + ".gl_error", "0x0000");
+        if (fe != ref.meta.get(fs_ + ".gl_error", "0x0000"))
+            problems.push_back(o.fgl_label + " raised GL error " + fe + " in frame " + std::to_string(f));
+        if (!sp_img.empty() && (int)sp_img.size() > f && sp_img[f].error.empty()) {
+            Stats t = compare(fgl_img[f], sp_img[f], clear[f].data(), tol_d, dtol_d, nullptr, nullptr);
+            put_stats(res, fs_ + ".fgl_vs_sp.", t);
+            acc_sp.add(t);
+        }
+    }
+    if (fgl.meta.integer("repeat_identical", 1) != 1)
+        problems.push_back(o.fgl_label + " is not repeatable (frame " + fgl.meta.get("repeat_mismatch_frame") +
+                           " differs on repetition)");
+    put_stats(res, "cmp.", acc.total);
+    if (acc_sp.any) put_stats(res, "fgl_vs_sp.", acc_sp.total);
+    const double fgl_ms = fgl.meta.num("ms_median");
+    const double ratio = ref_ms > 0 ? fgl_ms / ref_ms : 0.0;
+    res.setf("time_ratio", ratio, "%.4f");
+    const double ref_min = ref.meta.num("ms_min"), fgl_min = fgl.meta.num("ms_min");
+    if (ref_min > 0) res.setf("time_ratio_min", fgl_min / ref_min, "%.4f");
+
+    const Stats &t = acc.total;
+    std::string status;
+    if (!problems.empty() || !frames_pass) status = "FAIL";
+    else if (t.diff == 0 && t.ddiff == 0) status = "bit-exact";
+    else status = "within";
+    std::string reason;
+    for (const std::string &p : problems) reason += (reason.empty() ? "" : "; ") + p;
+    if (!frames_pass) {
+        char b[200];
+        if (t.over > 0) {
+            std::snprintf(b, sizeof b, "colour: %lld px over delta %d (allowed %d px per frame)", t.over, tol_d, tol_p);
+            reason += (reason.empty() ? "" : "; ") + std::string(b);
+        }
+        if (t.dover > 0) {
+            std::snprintf(b, sizeof b, "depth: %lld px over delta %d (allowed %d px per frame)", t.dover, dtol_d, dtol_p);
+            reason += (reason.empty() ? "" : "; ") + std::string(b);
+        }
+    }
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%-9s  max %3d  diff %6lld  over %5lld (tol %d/%d)  cov %4lld  psnr %6s  depth max %lld diff %lld"
+                  "   %s %.3f ms  osmesa %.3f ms  x%.2f",
+                  status.c_str(), t.max_delta, t.diff, t.over, tol_d, tol_p, t.cov, fmt_psnr(t.psnr).c_str(), t.dmax,
+                  t.ddiff, o.fgl_label.c_str(), fgl_ms, ref_ms, ratio);
+    std::string full = tag + " " + line + "   " + sp_line;
+    if (!reason.empty()) full += "   [" + reason + "]";
+    return finish(status, reason, status == "FAIL" ? 1 : 0, full);
+}
