@@ -14,11 +14,12 @@
 // and pixel differences.
 //
 // Own flags (everything else goes to Google Benchmark, after these defaults:
-// --benchmark_repetitions=9 --benchmark_min_time=0.1
+// --benchmark_repetitions=15 --benchmark_min_time=0.05
 // --benchmark_enable_random_interleaving=true):
 //   --fgl_out=FILE      write the Markdown report to FILE
 //   --fgl_no_softpipe   leave softpipe out
 //   --fgl_check_only    only the pixel comparison, no timing
+//   --fgl_source=TEXT   what was measured (run.sh passes `git describe --dirty`)
 #include <benchmark/benchmark.h>
 #include <dlfcn.h>
 #include <unistd.h>
@@ -34,6 +35,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -175,11 +177,13 @@ Surface& surfaceFor(size_t sceneIndex, size_t implIndex) {
 
 struct Diff {
   size_t colorPixels = 0, depthPixels = 0, coverage = 0;
-  int maxDelta = 0;
+  int maxDelta = 0;        // over every pixel
+  int maxDeltaInside = 0;  // over the pixels both sides drew
   bool compared = false;
 };
 
 struct Check {
+  bool done = false;
   std::vector<Diff> vsLlvmpipe;     // per implementation
   std::vector<GLenum> glError;      // per implementation, after the frame
   size_t covered = 0;               // llvmpipe pixels that are not background
@@ -228,16 +232,35 @@ Diff compare(const Frame& ref, const Frame& f) {
       ++d.colorPixels;
       d.maxDelta = std::max(d.maxDelta, delta);
       if (isBackground(a) != isBackground(b)) ++d.coverage;
+      else d.maxDeltaInside = std::max(d.maxDeltaInside, delta);
     }
     if (ref.depth[i] != f.depth[i]) ++d.depthPixels;
   }
   return d;
 }
 
-void runChecks() {
+// Whether --benchmark_filter (Google Benchmark's regex, '-' prefix negates) selects
+// any benchmark of this scene.
+bool sceneSelected(const std::string& filter, size_t sceneIndex) {
+  if (filter.empty() || filter == "all" || filter == ".") return true;
+  const bool negate = filter[0] == '-';
+  try {
+    const std::regex re(negate ? filter.substr(1) : filter, std::regex::extended);
+    for (const auto& impl : gImpls)
+      if (std::regex_search(std::string(scenes()[sceneIndex].name) + "/" + impl->name, re) != negate) return true;
+  } catch (const std::regex_error&) {
+    return true;
+  }
+  return false;
+}
+
+void runChecks(const std::string& filter) {
   const size_t llvm = 1;
+  gChecks.resize(scenes().size());
   for (size_t s = 0; s < scenes().size(); ++s) {
+    if (!sceneSelected(filter, s)) continue;
     Check c;
+    c.done = true;
     c.vsLlvmpipe.resize(gImpls.size());
     c.glError.resize(gImpls.size());
     const Frame ref = renderOnce(s, llvm);
@@ -250,7 +273,7 @@ void runChecks() {
       c.glError[i] = f.error;
       c.vsLlvmpipe[i] = compare(ref, f);
     }
-    gChecks.push_back(c);
+    gChecks[s] = c;
     const Diff& d = c.vsLlvmpipe[0];
     std::fprintf(stderr, "check %-16s fixedgl vs llvmpipe: %s\n", scenes()[s].name,
                  d.colorPixels == 0 && d.depthPixels == 0
@@ -283,6 +306,8 @@ class Collector : public benchmark::ConsoleReporter {
   std::map<std::string, Sample> samples;
   std::string machine;
 
+  Collector() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_ColorTabular : OO_Tabular) {}
+
   bool ReportContext(const Context& context) override {
     std::ostringstream o;
     o << context.cpu_info.num_cpus << " CPUs reported by Google Benchmark at "
@@ -304,8 +329,8 @@ class Collector : public benchmark::ConsoleReporter {
         s.cpuMs.push_back(r.GetAdjustedCPUTime());
         s.iterations = r.iterations;
         if (r.repetitions <= 1) shown.push_back(r);
-      } else {
-        shown.push_back(r);  // the console shows the aggregates only
+      } else if (r.aggregate_name == "median" || r.aggregate_name == "cv") {
+        shown.push_back(r);  // the console shows the median and cv only; the report has the rest
       }
     }
     if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
@@ -332,8 +357,9 @@ std::string diffCell(const Diff& d, bool colour) {
   if (!d.compared) return "-";
   if (colour) {
     if (d.colorPixels == 0) return "identical";
-    std::string s = std::to_string(d.colorPixels) + " px, max Δ " + std::to_string(d.maxDelta);
-    if (d.coverage) s += ", coverage " + std::to_string(d.coverage);
+    std::string s = std::to_string(d.colorPixels) + " px";
+    if (d.colorPixels > d.coverage) s += ", max Δ " + std::to_string(d.maxDeltaInside);
+    if (d.coverage) s += ", " + std::to_string(d.coverage) + " coverage";
     return s;
   }
   return d.depthPixels == 0 ? "identical" : std::to_string(d.depthPixels) + " px";
@@ -355,7 +381,7 @@ std::string cpuModel() {
 }
 
 std::string report(const Collector* c, const std::vector<std::string>& args, double wallSeconds, bool timed,
-                   const std::string& loadBefore) {
+                   const std::string& loadBefore, const std::string& source) {
   std::ostringstream o;
   const size_t nImpl = gImpls.size();
   auto stat = [&](size_t s, size_t i) -> const Sample* {
@@ -382,6 +408,7 @@ std::string report(const Collector* c, const std::vector<std::string>& args, dou
   if (c && !c->machine.empty()) o << "; " << c->machine;
   o << "\n";
   for (const auto& impl : gImpls) o << "- " << impl->name << ": `" << impl->renderer << "`\n";
+  if (!source.empty()) o << "- fixedgl source: `" << source << "`, library " << diff::fixedglOsmesaPath() << "\n";
   const char* lp = std::getenv("LP_NUM_THREADS");
   o << "- LP_NUM_THREADS: " << (lp ? lp : "unset (llvmpipe default: one thread per CPU)") << "\n";
   o << "- arguments:";
@@ -396,8 +423,10 @@ std::string report(const Collector* c, const std::vector<std::string>& args, dou
     << " untimed frames. ms = median over the repetitions (each repetition the mean of its iterations); "
     << "repetitions are randomly interleaved across all pairs. Ratios > 1 mean fixedgl is slower. "
     << "Pixel columns compare one frame with llvmpipe's, rendered before the timing: RGBA pixels "
-    << "that differ at all, the largest channel difference, and how many of them are drawn on one side only "
-    << "(coverage); depth compares glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT).\n\n";
+    << "that differ at all, the largest channel difference among the pixels both sides drew (max Δ), and how "
+    << "many differing pixels one side drew and the other left as background (coverage); depth compares "
+    << "glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT). softpipe against llvmpipe is the reference floor: "
+    << "two Mesa drivers that share the fixed-function translation but not the rasteriser.\n\n";
 
   if (timed) {
     o << "| scene | fixedgl ms | llvmpipe ms | softpipe ms | ratio fixedgl/llvmpipe | same, best reps | "
@@ -407,11 +436,10 @@ std::string report(const Collector* c, const std::vector<std::string>& args, dou
     o << "| scene | fixedgl vs llvmpipe colour | depth | softpipe vs llvmpipe colour |\n|---|---|---|---|\n";
   }
   for (size_t s = 0; s < scenes().size(); ++s) {
-    if (s >= gChecks.size()) break;
     const Check& ch = gChecks[s];
+    if (!ch.done) continue;
     o << "| " << scenes()[s].name;
     if (timed) {
-      if (!stat(s, 0) && !stat(s, 1) && !(soft && stat(s, 2))) continue;
       const double f = med(s, 0), l = med(s, 1), sp = soft ? med(s, 2) : NAN;
       o << " | " << ms(f) << " | " << ms(l) << " | " << ms(sp) << " | "
         << (std::isnan(f / l) ? "-" : "**" + fmt("%.2f", f / l) + "**") << " | "
@@ -448,7 +476,8 @@ std::string report(const Collector* c, const std::vector<std::string>& args, dou
 
   o << "\n## Scenes\n\n| scene | vertices | triangles | llvmpipe px covered | GL errors | what |\n"
     << "|---|---:|---:|---:|---|---|\n";
-  for (size_t s = 0; s < scenes().size() && s < gChecks.size(); ++s) {
+  for (size_t s = 0; s < scenes().size(); ++s) {
+    if (!gChecks[s].done) continue;
     std::string errors;
     for (size_t i = 0; i < nImpl; ++i)
       if (gChecks[s].glError[i] != GL_NO_ERROR) {
@@ -471,13 +500,14 @@ int main(int argc, char** argv) {
   using namespace fgl::bench;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string loadBefore = loadAverage();
-  std::string outPath;
+  std::string outPath, source;
   bool withSoftpipe = true, checkOnly = false;
-  std::vector<std::string> args = {"--benchmark_repetitions=9", "--benchmark_min_time=0.1",
+  std::vector<std::string> args = {"--benchmark_repetitions=15", "--benchmark_min_time=0.05",
                                    "--benchmark_enable_random_interleaving=true"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--fgl_out=", 0) == 0) outPath = a.substr(10);
+    else if (a.rfind("--fgl_source=", 0) == 0) source = a.substr(13);
     else if (a == "--fgl_no_softpipe") withSoftpipe = false;
     else if (a == "--fgl_check_only") checkOnly = true;
     else args.push_back(a);  // later flags override the defaults above
@@ -495,7 +525,10 @@ int main(int argc, char** argv) {
   }
   for (const auto& impl : gImpls) std::fprintf(stderr, "bench: %-8s = %s\n", impl->name.c_str(), impl->renderer.c_str());
 
-  runChecks();
+  std::string filter;
+  for (const auto& a : args)
+    if (a.rfind("--benchmark_filter=", 0) == 0) filter = a.substr(19);
+  runChecks(filter);
 
   Collector collector;
   if (!checkOnly) {
@@ -515,7 +548,7 @@ int main(int argc, char** argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<std::string> shownArgs(args.begin(), args.end());
   if (!withSoftpipe) shownArgs.push_back("--fgl_no_softpipe");
-  const std::string md = report(checkOnly ? nullptr : &collector, shownArgs, wall, !checkOnly, loadBefore);
+  const std::string md = report(checkOnly ? nullptr : &collector, shownArgs, wall, !checkOnly, loadBefore, source);
   std::printf("\n%s", md.c_str());
   if (!outPath.empty()) {
     std::ofstream f(outPath);

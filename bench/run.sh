@@ -43,4 +43,5 @@ fi
 
 bin="$build/bin/fixedgl_bench"
 say "running $bin $*"
-"$bin" --fgl_out="$out" "$@"
+source=$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)
+"$bin" --fgl_out="$out" --fgl_source="$source" "$@"

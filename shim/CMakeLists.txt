@@ -13,3 +13,4 @@ add_library(fixedgl_osmesa SHARED $<TARGET_OBJECTS:fixedgl_gl_entry> osmesa/osme
 target_link_libraries(fixedgl_osmesa PRIVATE fixedgl_internal ${CMAKE_DL_LIBS})
 set_target_properties(fixedgl_osmesa PROPERTIES OUTPUT_NAME OSMesa VERSION 8.0.0 SOVERSION 8
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+add_subdirectory(glut)

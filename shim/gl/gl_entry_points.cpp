@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/engine.hpp"
+#include "core/query_convert.hpp"
 #include "gl_convert.hpp"
 
 using fgl::Engine;
@@ -165,8 +166,9 @@ FGL_RECT_FAMILY(i, GLint)
 FGL_RECT_FAMILY(f, GLfloat)
 FGL_RECT_FAMILY(d, GLdouble)
 
-GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag) { FGL_CTX(glEdgeFlag); ctx->edgeFlag(flag != GL_FALSE); }
-GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { FGL_CTX(glEdgeFlagv); ctx->edgeFlag(*flag != GL_FALSE); }
+// The reference stores the flag as a float and treats only 1.0 as true.
+GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag) { FGL_CTX(glEdgeFlag); ctx->edgeFlag(flag == 1); }
+GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { FGL_CTX(glEdgeFlagv); if (flag) ctx->edgeFlag(*flag == 1); }
 GLAPI void GLAPIENTRY glBegin(GLenum mode) { FGL_CTX(glBegin); ctx->begin(mode); }
 GLAPI void GLAPIENTRY glEnd(void) { FGL_CTX(glEnd); ctx->end(); }
 
@@ -269,8 +271,10 @@ GLAPI void GLAPIENTRY glGetLightiv(GLenum l, GLenum p, GLint* v) {
   if (!v) return;
   float f[4] = {0, 0, 0, 0};
   ctx->getLight(l, p, f);
-  const int n = (p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR || p == GL_POSITION) ? 4 : p == GL_SPOT_DIRECTION ? 3 : 1;
-  for (int i = 0; i < n; ++i) v[i] = static_cast<GLint>(f[i]);
+  const bool color = p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR;
+  const int n = (color || p == GL_POSITION) ? 4 : p == GL_SPOT_DIRECTION ? 3 : 1;
+  for (int i = 0; i < n; ++i)
+    v[i] = color ? fgl::queryconv::normalizedToInt(f[i]) : fgl::queryconv::truncateToInt(f[i]);
 }
 GLAPI void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum p, GLfloat* v) { FGL_CTX(glGetMaterialfv); if (v) ctx->getMaterial(face, p, v); }
 GLAPI void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum p, GLint* v) {
@@ -279,7 +283,8 @@ GLAPI void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum p, GLint* v) {
   float f[4] = {0, 0, 0, 0};
   ctx->getMaterial(face, p, f);
   const int n = p == GL_SHININESS ? 1 : p == GL_COLOR_INDEXES ? 3 : 4;
-  for (int i = 0; i < n; ++i) v[i] = static_cast<GLint>(f[i]);
+  for (int i = 0; i < n; ++i)
+    v[i] = n == 4 ? fgl::queryconv::normalizedToInt(f[i]) : fgl::queryconv::roundToInt(f[i]);
 }
 
 // ------------------------------------------------------------------ raster state
@@ -308,7 +313,7 @@ GLAPI void GLAPIENTRY glStencilMask(GLuint mask) { FGL_CTX(glStencilMask); ctx->
 GLAPI void GLAPIENTRY glClear(GLbitfield mask) { FGL_CTX(glClear); ctx->clear(mask); }
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLvoid* pixels) { FGL_CTX(glReadPixels); ctx->readPixels(x, y, w, h, format, type, pixels); }
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint v) { FGL_CTX(glPixelStorei); ctx->pixelStore(pname, v); }
-GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat v) { FGL_CTX(glPixelStoref); ctx->pixelStore(pname, static_cast<GLint>(v)); }
+GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat v) { FGL_CTX(glPixelStoref); ctx->pixelStore(pname, fgl::queryconv::roundToInt(v)); }
 GLAPI void GLAPIENTRY glFlush(void) { FGL_CTX(glFlush); ctx->flush(); }
 GLAPI void GLAPIENTRY glFinish(void) { FGL_CTX(glFinish); ctx->finish(); }
 

@@ -294,6 +294,7 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   fs.blend = st.color.blendEnabled && !(st.color.blendSrc == GL_ONE && st.color.blendDst == GL_ZERO);
   fs.blendSrc = st.color.blendSrc;
   fs.blendDst = st.color.blendDst;
+  for (int c = 0; c < 4; ++c) fs.blendColor8[c] = refmath::floatToUnorm8(st.color.blendColor[static_cast<size_t>(c)]);
   uint32_t mask = 0;
   for (int c = 0; c < 4; ++c)
     if (st.color.writeMask[static_cast<size_t>(c)]) mask |= 0xffu << (8 * c);

@@ -12,7 +12,9 @@ namespace {
 
 thread_local Engine* tlsCurrent = nullptr;
 
-bool isValidPrimitive(GLenum mode) { return mode <= GL_POLYGON; }
+// GL 1.x primitives plus the adjacency ones the reference's compatibility
+// context also accepts (drawn as their plain primitive when no geometry shader runs).
+bool isValidPrimitive(GLenum mode) { return mode <= GL_TRIANGLE_STRIP_ADJACENCY; }
 
 // Consecutive glBegin/glEnd blocks of these types are concatenated into one
 // draw, as the reference's vertex buffer does (it changes the quad split).
@@ -108,6 +110,10 @@ const DerivedState& Engine::validate() {
 
 void Engine::begin(GLenum mode) {
   if (inBeginEnd_) {
+    recordError(GL_INVALID_OPERATION);
+    return;
+  }
+  if (mode == GL_PATCHES) {  // valid enum, but no tessellation: the reference's error
     recordError(GL_INVALID_OPERATION);
     return;
   }

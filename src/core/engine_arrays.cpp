@@ -68,7 +68,7 @@ const uint8_t* elementAddress(const ClientArray& a, int index, int componentByte
 
 void Engine::vertexPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   if (rejectInsideBeginEnd()) return;
-  if (size < 2 || size > 4 || stride < 0) {
+  if (size < 2 || size > 4) {
     recordError(GL_INVALID_VALUE);
     return;
   }
@@ -76,41 +76,45 @@ void Engine::vertexPointer(GLint size, GLenum type, GLsizei stride, const void* 
     recordError(GL_INVALID_ENUM);
     return;
   }
+  if (stride < 0) recordError(GL_INVALID_VALUE);  // and, like the reference, still applied
   flushVertices();
   st_.arrays.vertex = {st_.arrays.vertex.enabled, size, type, stride, ptr};
 }
 
 void Engine::normalPointer(GLenum type, GLsizei stride, const void* ptr) {
   if (rejectInsideBeginEnd()) return;
-  if (stride < 0) {
-    recordError(GL_INVALID_VALUE);
-    return;
-  }
   if (type != GL_BYTE && type != GL_SHORT && type != GL_INT && type != GL_FLOAT && type != GL_DOUBLE) {
     recordError(GL_INVALID_ENUM);
     return;
   }
+  if (stride < 0) recordError(GL_INVALID_VALUE);  // and still applied
   flushVertices();
   st_.arrays.normal = {st_.arrays.normal.enabled, 3, type, stride, ptr};
 }
 
 void Engine::colorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   if (rejectInsideBeginEnd()) return;
-  if (size < 3 || size > 4 || stride < 0) {
-    recordError(GL_INVALID_VALUE);
-    return;
-  }
   if (typeBytes(type) == 0) {
     recordError(GL_INVALID_ENUM);
     return;
   }
+  if (size == GL_BGRA) {  // GL 1.2 BGRA colour arrays: unsigned bytes only
+    if (type != GL_UNSIGNED_BYTE) {
+      recordError(GL_INVALID_OPERATION);
+      return;
+    }
+  } else if (size < 3 || size > 4) {
+    recordError(GL_INVALID_VALUE);
+    return;
+  }
+  if (stride < 0) recordError(GL_INVALID_VALUE);  // and still applied
   flushVertices();
   st_.arrays.color = {st_.arrays.color.enabled, size, type, stride, ptr};
 }
 
 void Engine::texCoordPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   if (rejectInsideBeginEnd()) return;
-  if (size < 1 || size > 4 || stride < 0) {
+  if (size < 1 || size > 4) {
     recordError(GL_INVALID_VALUE);
     return;
   }
@@ -118,16 +122,14 @@ void Engine::texCoordPointer(GLint size, GLenum type, GLsizei stride, const void
     recordError(GL_INVALID_ENUM);
     return;
   }
+  if (stride < 0) recordError(GL_INVALID_VALUE);  // and still applied
   flushVertices();
   st_.arrays.texCoord = {st_.arrays.texCoord.enabled, size, type, stride, ptr};
 }
 
 void Engine::edgeFlagPointer(GLsizei stride, const void* ptr) {
   if (rejectInsideBeginEnd()) return;
-  if (stride < 0) {
-    recordError(GL_INVALID_VALUE);
-    return;
-  }
+  if (stride < 0) recordError(GL_INVALID_VALUE);  // and still applied
   flushVertices();
   st_.arrays.edgeFlag = {st_.arrays.edgeFlag.enabled, 1, GL_UNSIGNED_BYTE, stride, ptr};
 }
@@ -195,9 +197,17 @@ void Engine::fetchArrayElement(int index, RawVertex& v) const {
   }
   if (A.color.enabled && A.color.pointer) {
     const int cb = typeBytes(A.color.type);
-    const uint8_t* p = elementAddress(A.color, index, cb);
-    for (int c = 0; c < A.color.size; ++c) v.color[c] = fetchNormalized(A.color.type, p + c * cb);
-    if (A.color.size == 3) v.color[3] = 1.0f;
+    if (A.color.size == GL_BGRA) {
+      ClientArray bgra = A.color;
+      bgra.size = 4;
+      const uint8_t* p = elementAddress(bgra, index, cb);
+      static constexpr int kFromBgra[4] = {2, 1, 0, 3};
+      for (int c = 0; c < 4; ++c) v.color[c] = fetchNormalized(A.color.type, p + kFromBgra[c] * cb);
+    } else {
+      const uint8_t* p = elementAddress(A.color, index, cb);
+      for (int c = 0; c < A.color.size; ++c) v.color[c] = fetchNormalized(A.color.type, p + c * cb);
+      if (A.color.size == 3) v.color[3] = 1.0f;
+    }
   }
   if (A.texCoord.enabled && A.texCoord.pointer) {
     const int cb = typeBytes(A.texCoord.type);
@@ -206,14 +216,11 @@ void Engine::fetchArrayElement(int index, RawVertex& v) const {
     v.texCoord[3] = 1.0f;
     for (int c = 0; c < A.texCoord.size; ++c) v.texCoord[c] = fetchRaw(A.texCoord.type, p + c * cb);
   }
-  if (A.edgeFlag.enabled && A.edgeFlag.pointer) v.edgeFlag = *elementAddress(A.edgeFlag, index, 1) != 0;
+  if (A.edgeFlag.enabled && A.edgeFlag.pointer) v.edgeFlag = *elementAddress(A.edgeFlag, index, 1) == 1;
 }
 
 void Engine::arrayElement(GLint i) {
-  if (i < 0) {
-    recordError(GL_INVALID_VALUE);
-    return;
-  }
+  if (i < 0) return;  // no error in the reference; fixedgl refuses to read before the array
   RawVertex v;
   fetchArrayElement(i, v);
   // glArrayElement also sets the current attributes it sources.
@@ -227,7 +234,11 @@ void Engine::arrayElement(GLint i) {
 
 bool Engine::validateDrawMode(GLenum mode) {
   if (rejectInsideBeginEnd()) return false;
-  if (mode > GL_POLYGON) {
+  if (mode == GL_PATCHES) {
+    recordError(GL_INVALID_OPERATION);
+    return false;
+  }
+  if (mode > GL_TRIANGLE_STRIP_ADJACENCY) {
     recordError(GL_INVALID_ENUM);
     return false;
   }
@@ -236,11 +247,14 @@ bool Engine::validateDrawMode(GLenum mode) {
 
 void Engine::drawArrays(GLenum mode, GLint first, GLsizei count) {
   if (!validateDrawMode(mode)) return;
-  if (count < 0 || first < 0) {
+  if (count < 0) {
     recordError(GL_INVALID_VALUE);
     return;
   }
   flushVertices();
+  // The reference raises no error for first < 0 and would read before the
+  // arrays; fixedgl draws nothing rather than read out of bounds.
+  if (first < 0) return;
   if (!st_.arrays.vertex.enabled || !st_.arrays.vertex.pointer || count == 0) return;
   if (count > kMaxDrawVertices) {
     recordError(GL_OUT_OF_MEMORY);

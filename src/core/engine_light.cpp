@@ -28,10 +28,9 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
     return;
   }
   if (!p) return;
-  if (!vectorCall && paramCount(pname) != 1) {
-    recordError(GL_INVALID_ENUM);
-    return;
-  }
+  // The reference's scalar glLightf with a vector pname reads (param, 0, 0, 0).
+  float scalarAsVector[4] = {p[0], 0, 0, 0};
+  if (!vectorCall && paramCount(pname) != 1) p = scalarAsVector;
   Light& l = st_.lighting.lights[lightId - GL_LIGHT0];
   switch (pname) {
     case GL_AMBIENT:
@@ -62,7 +61,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
       return;
     }
     case GL_SPOT_EXPONENT:
-      if (!(p[0] >= 0.0f && p[0] <= 128.0f)) {
+      if (p[0] < 0.0f || p[0] > 128.0f) {  // NaN passes, as in the reference
         recordError(GL_INVALID_VALUE);
         return;
       }
@@ -70,7 +69,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
       l.spotExponent = p[0];
       return;
     case GL_SPOT_CUTOFF:
-      if (!((p[0] >= 0.0f && p[0] <= 90.0f) || p[0] == 180.0f)) {
+      if ((p[0] < 0.0f || p[0] > 90.0f) && p[0] != 180.0f) {  // NaN passes, as in the reference
         recordError(GL_INVALID_VALUE);
         return;
       }
@@ -83,7 +82,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
     case GL_CONSTANT_ATTENUATION:
     case GL_LINEAR_ATTENUATION:
     case GL_QUADRATIC_ATTENUATION:
-      if (!(p[0] >= 0.0f)) {
+      if (p[0] < 0.0f) {  // NaN passes, as in the reference
         recordError(GL_INVALID_VALUE);
         return;
       }
@@ -104,12 +103,9 @@ void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
   LightingState& ls = st_.lighting;
   switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
-      if (!vectorCall) {
-        recordError(GL_INVALID_ENUM);
-        return;
-      }
       beforeStateChange();
-      ls.modelAmbient = {p[0], p[1], p[2], p[3]};
+      // A scalar glLightModelf(GL_LIGHT_MODEL_AMBIENT) sets (param, 0, 0, 0) in the reference.
+      ls.modelAmbient = vectorCall ? Vec4{p[0], p[1], p[2], p[3]} : Vec4{p[0], 0, 0, 0};
       return;
     case GL_LIGHT_MODEL_LOCAL_VIEWER:
       beforeStateChange();
@@ -147,16 +143,15 @@ void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall
     recordError(GL_INVALID_ENUM);
     return;
   }
-  if (!vectorCall && n != 1) {
-    recordError(GL_INVALID_ENUM);
-    return;
-  }
-  if (pname == GL_SHININESS && !(p[0] >= 0.0f && p[0] <= 128.0f)) {
+  float scalarAsVector[4] = {p[0], 0, 0, 0};
+  if (!vectorCall && n != 1) p = scalarAsVector;  // accepted, like the reference (which reads past the scalar)
+  if (pname == GL_SHININESS && (p[0] < 0.0f || p[0] > 128.0f)) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
     return;
   }
-  if (pname == GL_COLOR_INDEXES) return;  // colour-index lighting is inert in RGBA contexts
-  if (inBeginEnd_) {
+  if (pname == GL_COLOR_INDEXES) {
+    beforeStateChange();
+  } else if (inBeginEnd_) {
     // A material change between Begin and End applies from the next vertex on:
     // light the vertices so far with the old material first.
     processPendingVertices();
@@ -187,6 +182,7 @@ void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall
         if (!tracked(GL_DIFFUSE)) mat.diffuse = v;
         break;
       case GL_SHININESS: mat.shininess = p[0]; break;
+      case GL_COLOR_INDEXES: mat.colorIndexes = {p[0], p[1], p[2]}; break;  // stored; inert in RGBA
       default: break;
     }
   }
@@ -242,7 +238,7 @@ void Engine::getMaterial(GLenum face, GLenum pname, float* out) {
     case GL_SPECULAR: std::memcpy(out, m.specular.data(), 16); return;
     case GL_EMISSION: std::memcpy(out, m.emission.data(), 16); return;
     case GL_SHININESS: out[0] = m.shininess; return;
-    case GL_COLOR_INDEXES: out[0] = 0; out[1] = 1; out[2] = 1; return;
+    case GL_COLOR_INDEXES: std::memcpy(out, m.colorIndexes.data(), 12); return;
     default: recordError(GL_INVALID_ENUM); return;
   }
 }

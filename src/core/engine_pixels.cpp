@@ -21,14 +21,56 @@ int typeSize(GLenum type) {
 
 int componentCount(GLenum format) {
   switch (format) {
-    case GL_RGBA: return 4;
-    case GL_RGB: return 3;
+    case GL_RGBA: case GL_BGRA: return 4;
+    case GL_RGB: case GL_BGR: return 3;
     case GL_LUMINANCE_ALPHA: return 2;
     case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE:
     case GL_DEPTH_COMPONENT: case GL_STENCIL_INDEX:
       return 1;
     default: return 0;
   }
+}
+
+// GL 1.2 packed pixel types: bits per component, most significant first
+// (`reversed` types store the first component in the least significant bits).
+struct PackedType {
+  GLenum type;
+  int bytes, components;
+  int bits[4];
+  bool reversed;
+};
+constexpr PackedType kPacked[] = {
+    {GL_UNSIGNED_BYTE_3_3_2, 1, 3, {3, 3, 2, 0}, false},
+    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, 3, {3, 3, 2, 0}, true},
+    {GL_UNSIGNED_SHORT_5_6_5, 2, 3, {5, 6, 5, 0}, false},
+    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, 3, {5, 6, 5, 0}, true},
+    {GL_UNSIGNED_SHORT_4_4_4_4, 2, 4, {4, 4, 4, 4}, false},
+    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, 4, {4, 4, 4, 4}, true},
+    {GL_UNSIGNED_SHORT_5_5_5_1, 2, 4, {5, 5, 5, 1}, false},
+    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, 4, {5, 5, 5, 1}, true},
+    {GL_UNSIGNED_INT_8_8_8_8, 4, 4, {8, 8, 8, 8}, false},
+    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, {8, 8, 8, 8}, true},
+    {GL_UNSIGNED_INT_10_10_10_2, 4, 4, {10, 10, 10, 2}, false},
+    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, 4, {10, 10, 10, 2}, true},
+};
+
+const PackedType* packedType(GLenum type) {
+  for (const PackedType& p : kPacked)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
+// Packs up to 4 unorm8 components into one packed value.
+uint32_t packComponents(const PackedType& p, const uint8_t* c) {
+  uint32_t out = 0;
+  int shift = 0;
+  for (int i = p.reversed ? 0 : p.components - 1; p.reversed ? i < p.components : i >= 0; i += p.reversed ? 1 : -1) {
+    const uint32_t maxv = (1u << p.bits[i]) - 1u;
+    const uint32_t v = static_cast<uint32_t>(std::nearbyint(c[i] / 255.0 * maxv));
+    out |= v << shift;
+    shift += p.bits[i];
+  }
+  return out;
 }
 
 // Stores one normalised component in `type` (the spec's table 2.9 conversions).
@@ -144,9 +186,18 @@ void Engine::readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, G
     return;
   }
   const int comps = componentCount(format);
-  const int size = typeSize(type);
+  const PackedType* packed = packedType(type);
+  const int size = packed ? packed->bytes : typeSize(type);
+  if (format == GL_COLOR_INDEX) {  // a valid format, but this is an RGBA context
+    recordError(GL_INVALID_OPERATION);
+    return;
+  }
   if (comps == 0 || size == 0) {
     recordError(GL_INVALID_ENUM);
+    return;
+  }
+  if (packed && packed->components != comps) {  // e.g. GL_RGBA with 5_6_5
+    recordError(GL_INVALID_OPERATION);
     return;
   }
   if ((format == GL_DEPTH_COMPONENT && !fb_.hasDepth) || (format == GL_STENCIL_INDEX && !fb_.hasStencil)) {
@@ -157,7 +208,7 @@ void Engine::readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, G
   if (!pixels || w == 0 || h == 0 || !fb_.valid()) return;
   const PixelStoreModes& pk = st_.pack;
   const int64_t rowPixels = pk.rowLength > 0 ? pk.rowLength : w;
-  const int64_t pixelBytes = int64_t(comps) * size;
+  const int64_t pixelBytes = packed ? int64_t(size) : int64_t(comps) * size;
   int64_t rowBytes = rowPixels * pixelBytes;
   if (size < pk.alignment) rowBytes = (rowBytes + pk.alignment - 1) / pk.alignment * pk.alignment;
   uint8_t* base = static_cast<uint8_t*>(pixels) + pk.skipRows * rowBytes + pk.skipPixels * pixelBytes;
@@ -194,6 +245,8 @@ void Engine::readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, G
         switch (format) {
           case GL_RGBA: vals[0] = src[0]; vals[1] = src[1]; vals[2] = src[2]; vals[3] = src[3]; n = 4; break;
           case GL_RGB: vals[0] = src[0]; vals[1] = src[1]; vals[2] = src[2]; n = 3; break;
+          case GL_BGRA: vals[0] = src[2]; vals[1] = src[1]; vals[2] = src[0]; vals[3] = src[3]; n = 4; break;
+          case GL_BGR: vals[0] = src[2]; vals[1] = src[1]; vals[2] = src[0]; n = 3; break;
           case GL_RED: vals[0] = src[0]; n = 1; break;
           case GL_GREEN: vals[0] = src[1]; n = 1; break;
           case GL_BLUE: vals[0] = src[2]; n = 1; break;
@@ -205,6 +258,14 @@ void Engine::readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, G
             n = 2;
             break;
           default: break;
+        }
+        if (packed) {
+          const uint32_t v = packComponents(*packed, vals);
+          if (size == 1) *dst = static_cast<uint8_t>(v);
+          if (size == 2) { const uint16_t v16 = static_cast<uint16_t>(v); std::memcpy(dst, &v16, 2); }
+          if (size == 4) std::memcpy(dst, &v, 4);
+          if (pk.swapBytes && size > 1) swapBytes(dst, size);
+          continue;
         }
         for (int c = 0; c < n; ++c) {
           uint8_t* d = dst + c * size;

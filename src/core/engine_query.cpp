@@ -5,14 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "core/engine.hpp"
+#include "core/query_convert.hpp"
 #include "raster/triangle_setup.hpp"
 
 namespace fgl {
 namespace {
 
-enum class Kind { Int, Float, Bool, Enum, Normalized };
+enum class Kind { Int, UInt, Float, Bool, Enum, Normalized, Matrix };
 
 struct Values {
   Kind kind = Kind::Int;
@@ -23,8 +25,14 @@ struct Values {
     count = 0;
     for (double x : list) v[count++] = x;
   }
+  void setTransposed(const float* m) {
+    kind = Kind::Matrix;
+    count = 16;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) v[c * 4 + r] = m[r * 4 + c];
+  }
   void setMatrix(const float* m) {
-    kind = Kind::Float;
+    kind = Kind::Matrix;
     count = 16;
     for (int i = 0; i < 16; ++i) v[i] = m[i];
   }
@@ -54,6 +62,32 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
       out.set(K::Int, {double(st.viewport.x), double(st.viewport.y), double(st.viewport.width), double(st.viewport.height)});
       return true;
     case GL_DEPTH_RANGE: out.set(K::Normalized, {st.viewport.nearVal, st.viewport.farVal}); return true;
+    case GL_ALIASED_POINT_SIZE_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
+    case GL_ALIASED_LINE_WIDTH_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
+    case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: out.set(K::Int, {3000}); return true;
+    case GL_DRAW_BUFFER: case GL_READ_BUFFER: out.set(K::Enum, {double(GL_FRONT)}); return true;
+    case GL_RENDER_MODE: out.set(K::Enum, {double(GL_RENDER)}); return true;
+    case GL_SAMPLE_BUFFERS: case GL_SAMPLES: out.set(K::Int, {0}); return true;
+    case GL_MAX_TEXTURE_SIZE: out.set(K::Int, {16384}); return true;
+    case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(K::Int, {16}); return true;
+    case GL_MAX_NAME_STACK_DEPTH: case GL_MAX_LIST_NESTING: out.set(K::Int, {64}); return true;
+    case GL_BLEND_EQUATION: out.set(K::Enum, {double(GL_FUNC_ADD)}); return true;
+    case GL_BLEND_COLOR: {
+      const auto& c = st.color.blendColor;
+      out.set(K::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_CURRENT_SECONDARY_COLOR: {
+      const auto& c = st.current.secondaryColor;
+      out.set(K::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_INDEX_ARRAY: out.set(K::Bool, {double(st.arrays.index.enabled)}); return true;
+    case GL_INDEX_ARRAY_TYPE: out.set(K::Enum, {double(st.arrays.index.type)}); return true;
+    case GL_INDEX_ARRAY_STRIDE: out.set(K::Int, {double(st.arrays.index.stride)}); return true;
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: out.setTransposed(st.transform.modelview.top().data()); return true;
+    case GL_TRANSPOSE_PROJECTION_MATRIX: out.setTransposed(st.transform.projection.top().data()); return true;
+    case GL_TRANSPOSE_TEXTURE_MATRIX: out.setTransposed(st.transform.texture.top().data()); return true;
     case GL_MAX_VIEWPORT_DIMS: out.set(K::Int, {double(kMaxViewportDim), double(kMaxViewportDim)}); return true;
     case GL_NORMALIZE: out.set(K::Bool, {double(t.normalize)}); return true;
     case GL_RESCALE_NORMAL: out.set(K::Bool, {double(t.rescaleNormal)}); return true;
@@ -97,14 +131,14 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
     case GL_POLYGON_OFFSET_POINT: out.set(K::Bool, {double(rs.offsetPoint)}); return true;
     case GL_LINE_WIDTH: out.set(K::Float, {rs.lineWidth}); return true;
     case GL_LINE_WIDTH_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
-    case GL_LINE_WIDTH_GRANULARITY: out.set(K::Float, {0.125}); return true;
+    case GL_LINE_WIDTH_GRANULARITY: out.set(K::Float, {double(0.1f)}); return true;
     case GL_LINE_STIPPLE: out.set(K::Bool, {double(rs.lineStippleEnabled)}); return true;
     case GL_LINE_STIPPLE_PATTERN: out.set(K::Int, {double(rs.lineStipplePattern)}); return true;
     case GL_LINE_STIPPLE_REPEAT: out.set(K::Int, {double(rs.lineStippleFactor)}); return true;
     case GL_LINE_SMOOTH: out.set(K::Bool, {double(rs.lineSmooth)}); return true;
     case GL_POINT_SIZE: out.set(K::Float, {rs.pointSize}); return true;
     case GL_POINT_SIZE_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
-    case GL_POINT_SIZE_GRANULARITY: out.set(K::Float, {0.125}); return true;
+    case GL_POINT_SIZE_GRANULARITY: out.set(K::Float, {double(0.1f)}); return true;
     case GL_POINT_SMOOTH: out.set(K::Bool, {double(rs.pointSmooth)}); return true;
     case GL_POLYGON_SMOOTH: out.set(K::Bool, {double(rs.polygonSmooth)}); return true;
     case GL_SCISSOR_TEST: out.set(K::Bool, {double(st.scissor.enabled)}); return true;
@@ -128,15 +162,17 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
       return true;
     }
     case GL_COLOR_CLEAR_VALUE: {
+      // Stored as given, reported clamped (the reference's RGBA8 buffer clamps on query).
       const auto& c = st.color.clearColor;
-      out.set(K::Normalized, {c[0], c[1], c[2], c[3]});
+      auto cl = [](float x) { return double(std::clamp(x, 0.0f, 1.0f)); };
+      out.set(K::Normalized, {cl(c[0]), cl(c[1]), cl(c[2]), cl(c[3])});
       return true;
     }
     case GL_STENCIL_TEST: out.set(K::Bool, {double(st.stencil.testEnabled)}); return true;
     case GL_STENCIL_FUNC: out.set(K::Enum, {double(st.stencil.func)}); return true;
-    case GL_STENCIL_REF: out.set(K::Int, {double(st.stencil.ref)}); return true;
-    case GL_STENCIL_VALUE_MASK: out.set(K::Int, {double(st.stencil.valueMask & 0xffu)}); return true;
-    case GL_STENCIL_WRITEMASK: out.set(K::Int, {double(st.stencil.writeMask & 0xffu)}); return true;
+    case GL_STENCIL_REF: out.set(K::Int, {double(std::clamp(st.stencil.ref, 0, 255))}); return true;
+    case GL_STENCIL_VALUE_MASK: out.set(K::UInt, {double(st.stencil.valueMask)}); return true;
+    case GL_STENCIL_WRITEMASK: out.set(K::UInt, {double(st.stencil.writeMask)}); return true;
     case GL_STENCIL_FAIL: out.set(K::Enum, {double(st.stencil.failOp)}); return true;
     case GL_STENCIL_PASS_DEPTH_FAIL: out.set(K::Enum, {double(st.stencil.depthFailOp)}); return true;
     case GL_STENCIL_PASS_DEPTH_PASS: out.set(K::Enum, {double(st.stencil.passOp)}); return true;
@@ -194,14 +230,15 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
     out.set(K::Bool, {double((t.clipPlanesEnabled >> (pname - GL_CLIP_PLANE0)) & 1u)});
     return true;
   }
+  if (const int tracked = TrackedCaps::indexOf(pname); tracked >= 0) {
+    out.set(K::Bool, {double(st.trackedCaps.enabled[static_cast<size_t>(tracked)])});
+    return true;
+  }
   return false;
 }
 
-// Float to integer as glGetIntegerv converts normalised values (§6.1.2).
-GLint normalizedToInt(double x) {
-  const double v = std::clamp(x, -1.0, 1.0);
-  return static_cast<GLint>(std::llround(((v * 4294967295.0) - 1.0) / 2.0));
-}
+using queryconv::normalizedToInt;
+using queryconv::roundToInt;
 
 }  // namespace
 
@@ -224,12 +261,12 @@ void Engine::getIntegerv(GLenum pname, GLint* out) {
   }
   for (int i = 0; i < v.count; ++i) {
     switch (v.kind) {
-      case Kind::Normalized: out[i] = normalizedToInt(v.v[i]); break;
+      case Kind::Normalized:
+      case Kind::Matrix: out[i] = normalizedToInt(v.v[i]); break;
       case Kind::Bool: out[i] = v.v[i] != 0.0 ? 1 : 0; break;
-      default: {
-        const double r = std::nearbyint(v.v[i]);
-        out[i] = static_cast<GLint>(std::clamp(r, -2147483648.0, 2147483647.0));
-      }
+      case Kind::Float: out[i] = roundToInt(v.v[i]); break;
+      case Kind::UInt: out[i] = static_cast<GLint>(std::min(v.v[i], 2147483647.0)); break;
+      default: out[i] = static_cast<GLint>(v.v[i]); break;
     }
   }
 }

@@ -25,7 +25,13 @@ bool isBlendSrc(GLenum f) {
   }
 }
 
-bool isBlendDst(GLenum f) { return f != GL_SRC_ALPHA_SATURATE && isBlendSrc(f); }
+bool isConstantFactor(GLenum f) {
+  return f == GL_CONSTANT_COLOR || f == GL_ONE_MINUS_CONSTANT_COLOR || f == GL_CONSTANT_ALPHA ||
+         f == GL_ONE_MINUS_CONSTANT_ALPHA;
+}
+
+// The reference accepts GL_SRC_ALPHA_SATURATE as a destination factor too.
+bool isBlendDst(GLenum f) { return isBlendSrc(f); }
 
 }  // namespace
 
@@ -63,7 +69,19 @@ void Engine::setEnabled(GLenum cap, bool on) {
     return;
   }
   if (!flag) {
-    recordError(GL_INVALID_ENUM);
+    // The compatibility profile also accepts the client arrays here.
+    if (cap == GL_VERTEX_ARRAY || cap == GL_NORMAL_ARRAY || cap == GL_COLOR_ARRAY || cap == GL_TEXTURE_COORD_ARRAY ||
+        cap == GL_EDGE_FLAG_ARRAY || cap == GL_INDEX_ARRAY) {
+      enableClientState(cap, on);
+      return;
+    }
+    const int tracked = TrackedCaps::indexOf(cap);
+    if (tracked < 0) {
+      recordError(GL_INVALID_ENUM);
+      return;
+    }
+    beforeStateChange();
+    st_.trackedCaps.enabled[static_cast<size_t>(tracked)] = on;
     return;
   }
   if (*flag == on) return;
@@ -104,6 +122,8 @@ GLboolean Engine::isEnabled(GLenum cap) {
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kMaxLights) return st_.lighting.lights[cap - GL_LIGHT0].enabled;
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes)
     return (st_.transform.clipPlanesEnabled >> (cap - GL_CLIP_PLANE0)) & 1u;
+  if (const int tracked = TrackedCaps::indexOf(cap); tracked >= 0)
+    return st_.trackedCaps.enabled[static_cast<size_t>(tracked)];
   recordError(GL_INVALID_ENUM);
   return GL_FALSE;
 }
@@ -235,8 +255,10 @@ void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     return;
   }
   beforeStateChange();
-  st_.viewport.x = x;
-  st_.viewport.y = y;
+  // The reference clamps the origin to its viewport bounds; this also keeps
+  // window coordinates (and the fixed-point edge products) in range.
+  st_.viewport.x = std::clamp(x, -2 * kMaxViewportDim, 2 * kMaxViewportDim - 1);
+  st_.viewport.y = std::clamp(y, -2 * kMaxViewportDim, 2 * kMaxViewportDim - 1);
   st_.viewport.width = std::min(w, kMaxViewportDim);
   st_.viewport.height = std::min(h, kMaxViewportDim);
   viewportInitialised_ = true;
@@ -245,8 +267,9 @@ void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 void Engine::depthRange(double n, double f) {
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
-  st_.viewport.nearVal = std::clamp(n, 0.0, 1.0);
-  st_.viewport.farVal = std::clamp(f, 0.0, 1.0);
+  // The reference keeps the depth range in float.
+  st_.viewport.nearVal = static_cast<float>(std::clamp(n, 0.0, 1.0));
+  st_.viewport.farVal = static_cast<float>(std::clamp(f, 0.0, 1.0));
 }
 
 void Engine::clipPlane(GLenum plane, const double eq[4]) {
@@ -321,7 +344,7 @@ void Engine::polygonOffset(float factor, float units) {
 
 void Engine::lineWidth(float width) {
   if (rejectInsideBeginEnd()) return;
-  if (!(width > 0.0f)) {
+  if (width <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
     return;
   }
@@ -338,7 +361,7 @@ void Engine::lineStipple(GLint factor, GLushort pattern) {
 
 void Engine::pointSize(float size) {
   if (rejectInsideBeginEnd()) return;
-  if (!(size > 0.0f)) {
+  if (size <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
     return;
   }
@@ -359,6 +382,7 @@ void Engine::hint(GLenum target, GLenum mode) {
     case GL_LINE_SMOOTH_HINT: h.lineSmooth = mode; break;
     case GL_POLYGON_SMOOTH_HINT: h.polygonSmooth = mode; break;
     case GL_FOG_HINT: h.fog = mode; break;
+    case GL_TEXTURE_COMPRESSION_HINT: case GL_GENERATE_MIPMAP_HINT: break;  // accepted, no effect
     default: recordError(GL_INVALID_ENUM); return;
   }
 }
@@ -428,7 +452,7 @@ void Engine::alphaFunc(GLenum func, float ref) {
 
 void Engine::blendFunc(GLenum src, GLenum dst) {
   if (rejectInsideBeginEnd()) return;
-  if (!isBlendSrc(src) || !isBlendDst(dst)) {
+  if (!(isBlendSrc(src) || isConstantFactor(src)) || !(isBlendDst(dst) || isConstantFactor(dst))) {
     recordError(GL_INVALID_ENUM);
     return;
   }
@@ -452,7 +476,8 @@ void Engine::stencilFunc(GLenum func, GLint ref, GLuint mask) {
 void Engine::stencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
   if (rejectInsideBeginEnd()) return;
   auto valid = [](GLenum op) {
-    return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR || op == GL_INVERT;
+    return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR || op == GL_INVERT ||
+           op == GL_INCR_WRAP || op == GL_DECR_WRAP;
   };
   if (!valid(fail) || !valid(zfail) || !valid(zpass)) {
     recordError(GL_INVALID_ENUM);

@@ -9,7 +9,7 @@ namespace {
 // way the reference's code generator folds constant factors.
 constexpr uint32_t kOne = 255;
 
-uint32_t factor(GLenum f, int c, const uint8_t src[4], const uint8_t dst[4]) {
+uint32_t factor(GLenum f, int c, const uint8_t src[4], const uint8_t dst[4], const uint8_t constant[4]) {
   switch (f) {
     case GL_ZERO: return 0;
     case GL_ONE: return kOne;
@@ -22,6 +22,10 @@ uint32_t factor(GLenum f, int c, const uint8_t src[4], const uint8_t dst[4]) {
     case GL_DST_ALPHA: return dst[3];
     case GL_ONE_MINUS_DST_ALPHA: return 255u - dst[3];
     case GL_SRC_ALPHA_SATURATE: return c == 3 ? kOne : std::min<uint32_t>(src[3], 255u - dst[3]);
+    case GL_CONSTANT_COLOR: return constant[c];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 255u - constant[c];
+    case GL_CONSTANT_ALPHA: return constant[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 255u - constant[3];
     default: return kOne;
   }
 }
@@ -37,8 +41,8 @@ uint32_t scaled(uint32_t value, uint32_t f) {
 void blendPixel(const FragmentState& fs, const uint8_t src[4], uint8_t dst[4]) {
   uint8_t out[4];
   for (int c = 0; c < 4; ++c) {
-    const uint32_t s = scaled(src[c], factor(fs.blendSrc, c, src, dst));
-    const uint32_t d = scaled(dst[c], factor(fs.blendDst, c, src, dst));
+    const uint32_t s = scaled(src[c], factor(fs.blendSrc, c, src, dst, fs.blendColor8));
+    const uint32_t d = scaled(dst[c], factor(fs.blendDst, c, src, dst, fs.blendColor8));
     out[c] = static_cast<uint8_t>(std::min<uint32_t>(s + d, 255u));  // saturating add
   }
   for (int c = 0; c < 4; ++c) dst[c] = out[c];

@@ -20,6 +20,7 @@ struct FragmentState {
   uint8_t alphaRef8 = 0;  // the reference value as the RGBA8 buffer stores it
   bool blend = false;
   GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
+  uint8_t blendColor8[4]{};  // GL_BLEND_COLOR in the buffer's unorm8
   uint32_t colorWriteMask = 0xffffffffu;  // byte mask over RGBA8
   bool colorSum = false;                  // add the secondary colour (separate specular)
   // Drawable region in the Y-down pixel space: framebuffer ∩ scissor, inclusive.

@@ -37,8 +37,15 @@ int verticesPerPrimitive(GLenum mode) {
   }
 }
 
-bool isTriangleMode(GLenum mode) { return mode >= GL_TRIANGLES; }
-bool isLineMode(GLenum mode) { return mode == GL_LINES || mode == GL_LINE_STRIP || mode == GL_LINE_LOOP; }
+bool isTriangleMode(GLenum mode) {
+  return (mode >= GL_TRIANGLES && mode <= GL_POLYGON) || mode == GL_TRIANGLES_ADJACENCY ||
+         mode == GL_TRIANGLE_STRIP_ADJACENCY;
+}
+bool isLineMode(GLenum mode) {
+  return mode == GL_LINES || mode == GL_LINE_STRIP || mode == GL_LINE_LOOP || mode == GL_LINES_ADJACENCY ||
+         mode == GL_LINE_STRIP_ADJACENCY;
+}
+bool isAdjacencyMode(GLenum mode) { return mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY; }
 
 // Window-space determinant of the draw module: e = v0 - v2, f = v1 - v2.
 float determinant(const ProcessedVertex& v0, const ProcessedVertex& v1, const ProcessedVertex& v2) {
@@ -75,8 +82,9 @@ void PrimitiveAssembler::draw(GLenum mode, const ProcessedVertex* v, int count, 
 void PrimitiveAssembler::drawChunk(GLenum mode, const ProcessedVertex* v, int n, bool indexed) {
   uint32_t anyClip = 0;
   for (int i = 0; i < n; ++i) anyClip |= v[i].clipMask;
+  // Adjacency primitives (no geometry shader) exist only in the draw module's decomposition.
   pipeline_ = anyClip != 0 || (isTriangleMode(mode) && d_.trianglesNeedPipeline) ||
-              (isLineMode(mode) && d_.linesNeedPipeline);
+              (isLineMode(mode) && d_.linesNeedPipeline) || isAdjacencyMode(mode);
   const Edges all{true, true, true, true};
 
   switch (mode) {
@@ -129,6 +137,24 @@ void PrimitiveAssembler::drawChunk(GLenum mode, const ProcessedVertex* v, int n,
     case GL_POLYGON:
       // The first vertex is provoking and goes last.
       for (int i = 2; i < n; ++i) triangle(v[i - 1], v[i], v[0], {true, i == n - 1, i == 2, i == 2});
+      break;
+    case GL_LINES_ADJACENCY:
+      for (int i = 0; i + 3 < n; i += 4) line(v[i + 1], v[i + 2], true);
+      break;
+    case GL_LINE_STRIP_ADJACENCY:
+      for (int i = 1; i + 2 < n; ++i) line(v[i], v[i + 1], i == 1);
+      break;
+    case GL_TRIANGLES_ADJACENCY:
+      for (int i = 0; i + 5 < n; i += 6) triangle(v[i], v[i + 2], v[i + 4], all);
+      break;
+    case GL_TRIANGLE_STRIP_ADJACENCY:
+      // The draw module's walk: vertices 2i are the strip, odd ones the adjacency.
+      for (int i = 0; i + 5 < n; i += 2) {
+        if (i & 2)
+          triangle(v[i + 2], v[i], v[i + 4], all);
+        else
+          triangle(v[i], v[i + 2], v[i + 4], all);
+      }
       break;
     default:
       break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 #include <cstring>
 
@@ -30,6 +31,33 @@ int flagsFor(const RasterPrim& p, const FragmentState& fs) {
   return f;
 }
 
+// floor(a / b) for b > 0, exact in integers.
+inline int64_t floorDiv(int64_t a, int64_t b) {
+  const int64_t q = a / b;
+  return (a % b != 0 && a < 0) ? q - 1 : q;
+}
+
+// Narrows [xl, xr] to the pixels of row py that are inside every edge: the
+// same strict integer inequalities as a per-pixel test, solved for px.
+bool coveredSpan(const RasterPrim& prim, int py, int& xl, int& xr) {
+  int64_t lo = xl, hi = xr;
+  for (int e = 0; e < prim.numEdges; ++e) {
+    const EdgeFn& f = prim.edges[static_cast<size_t>(e)];
+    const int64_t base = f.c + f.stepY * py;  // value(px) = base + stepX * px > 0
+    if (f.stepX > 0) {
+      lo = std::max(lo, floorDiv(-base, f.stepX) + 1);
+    } else if (f.stepX < 0) {
+      hi = std::min(hi, floorDiv(base - 1, -f.stepX));
+    } else if (base <= 0) {
+      return false;
+    }
+    if (lo > hi) return false;
+  }
+  xl = static_cast<int>(lo);
+  xr = static_cast<int>(hi);
+  return true;
+}
+
 inline float evalPlane(const Plane& p, float fx, float fy) { return std::fma(p.dady, fy, std::fma(p.dadx, fx, p.a0)); }
 
 template <int Flags>
@@ -44,22 +72,18 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
   const int x0 = std::max(prim.xmin, fs.xmin), x1 = std::min(prim.xmax, fs.xmax);
   const int y0 = std::max(prim.ymin, fs.ymin), y1 = std::min(prim.ymax, fs.ymax);
   if (x0 > x1 || y0 > y1) return;
-  const int numEdges = prim.numEdges;
   // Only the colour varyings reach the framebuffer in this engine so far.
   const int numColor = colorSum ? 8 : 4;
   const uint32_t writeMask = fs.colorWriteMask;
 
   for (int py = y0; py <= y1; ++py) {
+    int xl = x0, xr = x1;
+    if (!coveredSpan(prim, py, xl, xr)) continue;
     const int glRow = fb.height - 1 - py;
     const float fy = static_cast<float>(py);
-    for (int px = x0; px <= x1; ++px) {
-      bool covered = true;
-      for (int e = 0; e < numEdges; ++e)
-        if (prim.edges[static_cast<size_t>(e)].at(px, py) <= 0) {
-          covered = false;
-          break;
-        }
-      if (!covered) continue;
+    uint8_t* colorRow = fb.colorAt(0, glRow);
+    uint32_t* depthRow = fb.depthStencil.empty() ? nullptr : fb.depthAt(0, glRow);
+    for (int px = xl; px <= xr; ++px) {
       const float fx = static_cast<float>(px);
 
       float var[8];
@@ -87,7 +111,7 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
       if (depthTest) {
         const float z = evalPlane(prim.z, fx, fy) + prim.zOffset;
         const uint32_t z24 = depthToZ24(z);
-        uint32_t* dz = fb.depthAt(px, glRow);
+        uint32_t* dz = depthRow + px;
         const uint32_t stored = *dz & 0x00ffffffu;
         if (!compareDepth(fs.depthFunc, z24, stored)) continue;
         if (fs.depthWrite) *dz = (*dz & 0xff000000u) | z24;
@@ -95,7 +119,7 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
 
       uint8_t src[4];
       for (int c = 0; c < 4; ++c) src[c] = refmath::floatToUnorm8(color[c]);
-      uint8_t* dst = fb.colorAt(px, glRow);
+      uint8_t* dst = colorRow + 4 * static_cast<ptrdiff_t>(px);
       if (blend) {
         uint8_t blended[4] = {dst[0], dst[1], dst[2], dst[3]};
         blendPixel(fs, src, blended);

@@ -66,6 +66,10 @@ int floorDiv(int64_t v, int64_t d) {
 bool setupTriangle(const SetupVertex& in0, const SetupVertex& in1, const SetupVertex& in2, const TriangleState& st,
                    RasterPrim& out, const SetupVertex* back) {
   const SetupVertex* v[3] = {&in0, &in1, &in2};
+  // Non-finite positions (NaN/Inf vertices that slipped past the clip test)
+  // draw nothing; this also keeps every product below in range.
+  for (int i = 0; i < 3; ++i)
+    if (!std::isfinite(v[i]->x) || !std::isfinite(v[i]->y)) return false;
   Fixed f[3];
   for (int i = 0; i < 3; ++i) f[i] = {snapToFixed(v[i]->x), snapToFixed(v[i]->y)};
   const int64_t area = (f[0].x - f[1].x) * (f[2].y - f[0].y) - (f[2].x - f[0].x) * (f[0].y - f[1].y);
@@ -81,8 +85,6 @@ bool setupTriangle(const SetupVertex& in0, const SetupVertex& in1, const SetupVe
   }
   const SetupVertex* s[3] = {v[order[0]], v[order[1]], v[order[2]]};
   const Fixed g[3] = {f[order[0]], f[order[1]], f[order[2]]};
-  for (int i = 0; i < 3; ++i)
-    if (!std::isfinite(s[i]->x) || !std::isfinite(s[i]->y)) return false;
 
   out.numEdges = 3;
   for (int i = 0; i < 3; ++i) out.edges[static_cast<size_t>(i)] = makeEdge(g[i], g[(i + 1) % 3]);

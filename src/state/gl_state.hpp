@@ -82,6 +82,7 @@ struct Material {
   Vec4 specular{0, 0, 0, 1};
   Vec4 emission{0, 0, 0, 1};
   float shininess = 0;
+  Vec3 colorIndexes{0, 1, 1};
 };
 
 struct LightingState {
@@ -145,6 +146,7 @@ struct ColorState {
   GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
   std::array<bool, 4> writeMask{true, true, true, true};
   Vec4 clearColor{0, 0, 0, 0};
+  Vec4 blendColor{0, 0, 0, 0};
   bool dither = true;
 };
 
@@ -152,7 +154,8 @@ struct StencilState {
   bool testEnabled = false;
   GLenum func = GL_ALWAYS;
   int ref = 0;
-  uint32_t valueMask = 0xffffffffu, writeMask = 0xffffffffu;
+  // Initially all ones over the 8 stencil bits; later values are kept whole, as the reference does.
+  uint32_t valueMask = 0xffu, writeMask = 0xffu;
   GLenum failOp = GL_KEEP, depthFailOp = GL_KEEP, passOp = GL_KEEP;
   int clearValue = 0;
 };
@@ -185,6 +188,30 @@ struct HintState {
          polygonSmooth = GL_DONT_CARE, fog = GL_DONT_CARE;
 };
 
+// Capabilities the reference accepts in glEnable/glIsEnabled whose rendering
+// effect fixedgl does not model yet (fog, texturing, evaluators, logic op,
+// polygon stipple, multisample): the enable state is tracked and queryable.
+struct TrackedCaps {
+  static constexpr GLenum kCaps[] = {
+      GL_FOG, GL_TEXTURE_1D, GL_TEXTURE_2D, 0x806F /*GL_TEXTURE_3D*/, 0x8513 /*GL_TEXTURE_CUBE_MAP*/,
+      GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q, GL_COLOR_LOGIC_OP,
+      GL_INDEX_LOGIC_OP, GL_AUTO_NORMAL, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL,
+      GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4,
+      GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL,
+      GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4,
+      GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_POLYGON_STIPPLE, 0x809D /*GL_MULTISAMPLE*/,
+      0x809E /*GL_SAMPLE_ALPHA_TO_COVERAGE*/, 0x809F /*GL_SAMPLE_ALPHA_TO_ONE*/, 0x80A0 /*GL_SAMPLE_COVERAGE*/,
+      0x8458 /*GL_COLOR_SUM*/};
+  static constexpr int kCount = sizeof(kCaps) / sizeof(kCaps[0]);
+  std::array<bool, kCount> enabled{};
+  TrackedCaps() { enabled[static_cast<size_t>(indexOf(0x809D))] = true; }  // GL_MULTISAMPLE starts enabled
+  static int indexOf(GLenum cap) {
+    for (int i = 0; i < kCount; ++i)
+      if (kCaps[i] == cap) return i;
+    return -1;
+  }
+};
+
 // All of GL 1.x state that the engine keeps, grouped as the spec groups it.
 struct GLState {
   TransformState transform;
@@ -199,6 +226,7 @@ struct GLState {
   PixelStoreModes pack, unpack;
   ClientArrays arrays;
   HintState hints;
+  TrackedCaps trackedCaps;
   bool clampVertexColor = true;  // reference default (GL_CLAMP_VERTEX_COLOR)
 };
 

@@ -352,3 +352,21 @@ void glutSetVertexAttribNormal(GLint) {}
 void glutSetVertexAttribTexCoord2(GLint) {}
 
 }  // extern "C"
+
+// freeglut's joystick tuning entry points (exported by libglut, declared in no
+// public header). There is no joystick: every query answers "none".
+extern "C" {
+int glutJoystickNotWorking(int) { return 1; }
+int glutJoystickGetNumAxes(int) { return 0; }
+int glutJoystickGetNumButtons(int) { return 0; }
+float glutJoystickGetDeadBand(int, int) { return 0.0f; }
+void glutJoystickSetDeadBand(int, int, float) {}
+float glutJoystickGetSaturation(int, int) { return 0.0f; }
+void glutJoystickSetSaturation(int, int, float) {}
+void glutJoystickSetMinRange(int, float*) {}
+void glutJoystickSetMaxRange(int, float*) {}
+void glutJoystickSetCenter(int, float*) {}
+void glutJoystickGetMinRange(int, float*) {}
+void glutJoystickGetMaxRange(int, float*) {}
+void glutJoystickGetCenter(int, float*) {}
+}
