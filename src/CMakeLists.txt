@@ -17,6 +17,8 @@ add_library(fixedgl SHARED
   raster/line_setup.cpp
   raster/point_setup.cpp
   raster/shade.cpp
+  raster/shade_fma.cpp
+  raster/shade_nofma.cpp
   raster/triangle_setup.cpp
   transform/matrix.cpp
   vertex/exact_processor.cpp
@@ -26,6 +28,10 @@ target_include_directories(fixedgl
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(fixedgl PUBLIC cxx_std_20)
+# The FMA variant of the pixel kernels is compiled for FMA + SSE4.1 hosts and
+# selected at run time (raster/shade.cpp); -ffp-contract=off still forbids any
+# fusion the code does not ask for.
+set_source_files_properties(raster/shade_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-msse4.1")
 set_target_properties(fixedgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # Internal headers for the shim libraries and white-box tests.
 add_library(fixedgl_internal INTERFACE)

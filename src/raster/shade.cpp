@@ -1,158 +1,27 @@
 #include "raster/shade.hpp"
 
-#include <algorithm>
-#include <array>
-#include <cstddef>
-#include <cmath>
-#include <cstring>
-
-#include "lighting/reference_math.hpp"
+#include "raster/shade_variants.hpp"
 
 namespace fgl::raster {
+
+bool hostHasFma() {
+  static const bool has = __builtin_cpu_supports("fma") && __builtin_cpu_supports("sse4.1");
+  return has;
+}
+
 namespace {
-
-enum ShadeFlag : int {
-  kDepthTest = 1 << 0,
-  kBlend = 1 << 1,
-  kAlphaTest = 1 << 2,
-  kColorSum = 1 << 3,
-  kPerspective = 1 << 4,
-  kShadeFlagCount = 1 << 5,
-};
-constexpr int kRuntime = -1;
-
-int flagsFor(const RasterPrim& p, const FragmentState& fs) {
-  int f = 0;
-  if (fs.depthTest) f |= kDepthTest;
-  if (fs.blend) f |= kBlend;
-  if (fs.alphaTest) f |= kAlphaTest;
-  if (fs.colorSum) f |= kColorSum;
-  if (p.perspectiveMask != 0) f |= kPerspective;
-  return f;
+const ShadeKernelTable& kernels() {
+  static const ShadeKernelTable& table = hostHasFma() ? shadeKernelsFma() : shadeKernelsNoFma();
+  return table;
 }
-
-// floor(a / b) for b > 0, exact in integers.
-inline int64_t floorDiv(int64_t a, int64_t b) {
-  const int64_t q = a / b;
-  return (a % b != 0 && a < 0) ? q - 1 : q;
-}
-
-// Narrows [xl, xr] to the pixels of row py that are inside every edge: the
-// same strict integer inequalities as a per-pixel test, solved for px.
-bool coveredSpan(const RasterPrim& prim, int py, int& xl, int& xr) {
-  int64_t lo = xl, hi = xr;
-  for (int e = 0; e < prim.numEdges; ++e) {
-    const EdgeFn& f = prim.edges[static_cast<size_t>(e)];
-    const int64_t base = f.c + f.stepY * py;  // value(px) = base + stepX * px > 0
-    if (f.stepX > 0) {
-      lo = std::max(lo, floorDiv(-base, f.stepX) + 1);
-    } else if (f.stepX < 0) {
-      hi = std::min(hi, floorDiv(base - 1, -f.stepX));
-    } else if (base <= 0) {
-      return false;
-    }
-    if (lo > hi) return false;
-  }
-  xl = static_cast<int>(lo);
-  xr = static_cast<int>(hi);
-  return true;
-}
-
-inline float evalPlane(const Plane& p, float fx, float fy) { return std::fma(p.dady, fy, std::fma(p.dadx, fx, p.a0)); }
-
-template <int Flags>
-void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& fb) {
-  const int flags = (Flags == kRuntime) ? flagsFor(prim, fs) : Flags;
-  const bool depthTest = flags & kDepthTest;
-  const bool blend = flags & kBlend;
-  const bool alphaTest = flags & kAlphaTest;
-  const bool colorSum = flags & kColorSum;
-  const bool perspective = flags & kPerspective;
-
-  const int x0 = std::max(prim.xmin, fs.xmin), x1 = std::min(prim.xmax, fs.xmax);
-  const int y0 = std::max(prim.ymin, fs.ymin), y1 = std::min(prim.ymax, fs.ymax);
-  if (x0 > x1 || y0 > y1) return;
-  // Only the colour varyings reach the framebuffer in this engine so far.
-  const int numColor = colorSum ? 8 : 4;
-  const uint32_t writeMask = fs.colorWriteMask;
-
-  for (int py = y0; py <= y1; ++py) {
-    int xl = x0, xr = x1;
-    if (!coveredSpan(prim, py, xl, xr)) continue;
-    const int glRow = fb.height - 1 - py;
-    const float fy = static_cast<float>(py);
-    uint8_t* colorRow = fb.colorAt(0, glRow);
-    uint32_t* depthRow = fb.depthStencil.empty() ? nullptr : fb.depthAt(0, glRow);
-    for (int px = xl; px <= xr; ++px) {
-      const float fx = static_cast<float>(px);
-
-      float var[8];
-      if (perspective) {
-        const float w = evalPlane(prim.w, fx, fy);
-        const float oow = 1.0f / w;
-        for (int k = 0; k < numColor; ++k) {
-          float a = evalPlane(prim.planes[static_cast<size_t>(k)], fx, fy);
-          if (prim.perspectiveMask & (1u << k)) a = a * oow;
-          var[k] = a;
-        }
-      } else {
-        for (int k = 0; k < numColor; ++k) var[k] = evalPlane(prim.planes[static_cast<size_t>(k)], fx, fy);
-      }
-      float color[4] = {var[0], var[1], var[2], var[3]};
-      if (colorSum)
-        for (int c = 0; c < 3; ++c) color[c] = color[c] + var[kColor1 + c];
-
-      if (alphaTest) {
-        // llvmpipe tests alpha in the colour buffer's precision: both sides as unorm8.
-        const uint8_t a8 = refmath::floatToUnorm8(color[3]);
-        if (!compareAlpha(fs.alphaFunc, float(a8), float(fs.alphaRef8))) continue;
-      }
-
-      if (depthTest) {
-        const float z = evalPlane(prim.z, fx, fy) + prim.zOffset;
-        const uint32_t z24 = depthToZ24(z);
-        uint32_t* dz = depthRow + px;
-        const uint32_t stored = *dz & 0x00ffffffu;
-        if (!compareDepth(fs.depthFunc, z24, stored)) continue;
-        if (fs.depthWrite) *dz = (*dz & 0xff000000u) | z24;
-      }
-
-      uint8_t src[4];
-      for (int c = 0; c < 4; ++c) src[c] = refmath::floatToUnorm8(color[c]);
-      uint8_t* dst = colorRow + 4 * static_cast<ptrdiff_t>(px);
-      if (blend) {
-        uint8_t blended[4] = {dst[0], dst[1], dst[2], dst[3]};
-        blendPixel(fs, src, blended);
-        std::memcpy(src, blended, 4);
-      }
-      if (writeMask == 0xffffffffu) {
-        std::memcpy(dst, src, 4);
-      } else {
-        uint32_t d, s;
-        std::memcpy(&d, dst, 4);
-        std::memcpy(&s, src, 4);
-        d = (d & ~writeMask) | (s & writeMask);
-        std::memcpy(dst, &d, 4);
-      }
-    }
-  }
-}
-
-using ShadeFn = void (*)(const RasterPrim&, const FragmentState&, Framebuffer&);
-
-template <int... I>
-constexpr std::array<ShadeFn, sizeof...(I)> makeTable(std::integer_sequence<int, I...>) {
-  return {&shadeKernel<I>...};
-}
-constexpr auto kShadeKernels = makeTable(std::make_integer_sequence<int, kShadeFlagCount>{});
-
 }  // namespace
 
 void shadePrimitive(const RasterPrim& prim, const FragmentState& fs, Framebuffer& fb, bool useSpecialised) {
+  const ShadeKernelTable& k = kernels();
   if (useSpecialised)
-    kShadeKernels[static_cast<size_t>(flagsFor(prim, fs))](prim, fs, fb);
+    k.specialised[static_cast<size_t>(k.flagsFor(prim, fs))](prim, fs, fb);
   else
-    shadeKernel<kRuntime>(prim, fs, fb);
+    k.generic(prim, fs, fb);
 }
 
 std::string describeFragmentKernel(const FragmentState& fs) {
@@ -161,6 +30,7 @@ std::string describeFragmentKernel(const FragmentState& fs) {
   if (fs.alphaTest) s += "+alpha";
   if (fs.blend) s += "+blend";
   if (fs.colorSum) s += "+colorsum";
+  s += hostHasFma() ? ",fma" : ",nofma";
   return s;
 }
 
