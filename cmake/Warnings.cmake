@@ -3,8 +3,9 @@
 #  * -ffp-contract=off: the reference (Mesa's C code and llvmpipe's JIT) rounds every
 #    multiply and add separately except where it calls fma explicitly, and fixedgl
 #    calls std::fma at exactly those places. Letting the compiler fuse would change bits.
-#  * no -ffast-math, ever (NaN/Inf behaviour is part of the contract).
-add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-fast-math)
+#  * no -ffast-math, ever (NaN/Inf behaviour is part of the contract);
+#    -fno-math-errno only drops errno updates, so sqrtf and friends inline.
+add_compile_options(-Wall -Wextra -Wpedantic -Werror -ffp-contract=off -fno-fast-math -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-Wno-gnu-zero-variadic-macro-arguments)
 endif()

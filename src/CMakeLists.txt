@@ -12,7 +12,10 @@ add_library(fixedgl SHARED
   core/engine_state.cpp
   clip/clipper.cpp
   fragment/blend.cpp
+  lighting/host_features.cpp
   lighting/lighting.cpp
+  lighting/lighting_fma.cpp
+  lighting/lighting_nofma.cpp
   primitive/assembly.cpp
   raster/line_setup.cpp
   raster/point_setup.cpp
@@ -31,7 +34,7 @@ target_compile_features(fixedgl PUBLIC cxx_std_20)
 # The FMA variant of the pixel kernels is compiled for FMA + SSE4.1 hosts and
 # selected at run time (raster/shade.cpp); -ffp-contract=off still forbids any
 # fusion the code does not ask for.
-set_source_files_properties(raster/shade_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-msse4.1")
+set_source_files_properties(raster/shade_fma.cpp lighting/lighting_fma.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-msse4.1")
 set_target_properties(fixedgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # Internal headers for the shim libraries and white-box tests.
 add_library(fixedgl_internal INTERFACE)

@@ -10,22 +10,38 @@
 
 namespace fgl::refmath {
 
+// Where llvmpipe emits llvm.fmuladd, its code fuses on FMA hosts and rounds the
+// multiply and the add separately elsewhere. A translation unit compiled for a
+// known variant defines FGL_REFMATH_HW_FMA to 1 (inline fused, built with
+// -mfma) or 0 (separate); otherwise the host is asked at run time.
+bool hostHasFma();
+
+static inline float mulAdd(float a, float b, float c) {
+#if defined(FGL_REFMATH_HW_FMA) && FGL_REFMATH_HW_FMA
+  return __builtin_fmaf(a, b, c);
+#elif defined(FGL_REFMATH_HW_FMA)
+  return a * b + c;
+#else
+  return hostHasFma() ? std::fma(a, b, c) : a * b + c;
+#endif
+}
+
 // Dot products as the scalarised vertex program evaluates them: components from
 // last to first, each product and sum rounded separately.
-inline float dot3s(const float* a, const float* b) { return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]; }
+static inline float dot3s(const float* a, const float* b) { return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]; }
 // Dot product in C source order (Mesa's CPU-side DOT3).
-inline float dot3c(const float* a, const float* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
+static inline float dot3c(const float* a, const float* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
 
 // RSQ: 1/sqrt of the absolute value, two correctly rounded operations.
-inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
+static inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
 
 // Vertex-program MAX/MIN lowered by llvmpipe: a NaN operand yields the other one.
-inline float maxNanOther(float a, float b) {
+static inline float maxNanOther(float a, float b) {
   if (std::isnan(a)) return b;
   if (std::isnan(b)) return a;
   return a > b ? a : b;
 }
-inline float minNanOther(float a, float b) {
+static inline float minNanOther(float a, float b) {
   if (std::isnan(a)) return b;
   if (std::isnan(b)) return a;
   return a < b ? a : b;
@@ -33,14 +49,14 @@ inline float minNanOther(float a, float b) {
 
 // The draw module's vertex colour clamp max(min(x, 1), 0) with SSE operand order:
 // minps returns its second operand when either is NaN, so NaN becomes 1.
-inline float clampVertexColor(float x) {
+static inline float clampVertexColor(float x) {
   float m = (x < 1.0f) ? x : 1.0f;  // NaN compares false -> 1
   return (m > 0.0f) ? m : 0.0f;
 }
 
 // llvmpipe's log2 (lp_build_log2_approx with edge cases): exponent + t*P(t^2),
 // t = (m-1)/(m+1), degree-4 polynomial, final step fused.
-inline float log2Llvmpipe(float x) {
+static inline float log2Llvmpipe(float x) {
   if (std::isnan(x) || x < 0.0f) return NAN;
   if (x == 0.0f) return -INFINITY;
   if (x == INFINITY) return INFINITY;
@@ -57,17 +73,17 @@ inline float log2Llvmpipe(float x) {
   constexpr float c4 = static_cast<float>(0.406718052498846252698);
   const float z2 = z * z;
   float even = c4;
-  even = std::fma(z2, even, c2);
-  even = std::fma(z2, even, c0);
+  even = mulAdd(z2, even, c2);
+  even = mulAdd(z2, even, c0);
   float odd = c3;
-  odd = std::fma(z2, odd, c1);
-  const float poly = std::fma(odd, z, even);
-  return std::fma(t, poly, exponent);
+  odd = mulAdd(z2, odd, c1);
+  const float poly = mulAdd(odd, z, even);
+  return mulAdd(t, poly, exponent);
 }
 
 // llvmpipe's exp2 (lp_build_exp2): clamp to [-126.99999, 128], split into
 // floor and fraction, 2^floor by exponent bits times a degree-5 polynomial.
-inline float exp2Llvmpipe(float x) {
+static inline float exp2Llvmpipe(float x) {
   if (std::isnan(x)) return x;
   x = (x < 128.0f) ? x : 128.0f;
   x = (x > -126.99999f) ? x : -126.99999f;
@@ -83,24 +99,24 @@ inline float exp2Llvmpipe(float x) {
   constexpr float c5 = static_cast<float>(0.00187757667519147912699);
   const float f2 = fpart * fpart;
   float even = c4;
-  even = std::fma(f2, even, c2);
-  even = std::fma(f2, even, c0);
+  even = mulAdd(f2, even, c2);
+  even = mulAdd(f2, even, c0);
   float odd = c5;
-  odd = std::fma(f2, odd, c3);
-  odd = std::fma(f2, odd, c1);
-  const float poly = std::fma(odd, fpart, even);
+  odd = mulAdd(f2, odd, c3);
+  odd = mulAdd(f2, odd, c1);
+  const float poly = mulAdd(odd, fpart, even);
   return expipart * poly;
 }
 
 // POW as llvmpipe builds it: x == 0 gives 0 (so pow(0, 0) = 0), else exp2(log2(x)*y).
-inline float powLlvmpipe(float x, float y) {
+static inline float powLlvmpipe(float x, float y) {
   if (x == 0.0f) return 0.0f;
   return exp2Llvmpipe(log2Llvmpipe(x) * y);
 }
 
 // Float to unorm8 as llvmpipe converts fragment colours: round-half-even of
 // min(1, c) * 255 (c already saturated to [0, 1]; NaN saturates to 0).
-inline uint8_t floatToUnorm8(float c) {
+static inline uint8_t floatToUnorm8(float c) {
   c = (c > 0.0f) ? c : 0.0f;  // fsat: NaN -> 0
   c = (c < 1.0f) ? c : 1.0f;
   return static_cast<uint8_t>(std::nearbyint(c * 255.0f));

@@ -198,8 +198,12 @@ void PrimitiveAssembler::pipelineTriangle(const ClipTriangle& t) {
   }
 
   ProcessedVertex tv[3] = {v0, v1, v2};
-  // Two-side stage: back iff det * sign < 0 (sign -1 when CCW is front): zero area keeps front colours.
-  const bool back = d_.frontIsCCW ? det > 0.0f : det < 0.0f;
+  // Two-side stage: back iff det * sign < 0 (sign -1 when CCW is front), so the
+  // reference colours a zero-area polygon with the front colour; the spec's
+  // a <= 0 rule gives it the back colour (spec and exact modes).
+  const bool zeroAreaIsBack = d_.mode != Mode::Reference;
+  const bool back = d_.frontIsCCW ? (det > 0.0f || (zeroAreaIsBack && det == 0.0f))
+                                  : (det < 0.0f || (zeroAreaIsBack && det == 0.0f));
   if (d_.twoSideColors && back)
     for (auto& p : tv) std::memcpy(p.front, p.back, sizeof(p.front));
   // Unfilled stage's facing: det >= 0 is clockwise.

@@ -1,13 +1,11 @@
 #include "raster/shade.hpp"
 
+#include "lighting/reference_math.hpp"
 #include "raster/shade_variants.hpp"
 
 namespace fgl::raster {
 
-bool hostHasFma() {
-  static const bool has = __builtin_cpu_supports("fma") && __builtin_cpu_supports("sse4.1");
-  return has;
-}
+bool hostHasFma() { return refmath::hostHasFma(); }
 
 namespace {
 const ShadeKernelTable& kernels() {
