@@ -44,3 +44,19 @@ if(SYSTEM_OSMESA)
   add_dependencies(state_test fixedgl_osmesa)
   gtest_discover_tests(state_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
 endif()
+
+# A user's OSMesa program, unchanged, linked with -lOSMesa against the system
+# library and against build/lib: the two must render identical bytes.
+if(SYSTEM_OSMESA)
+  add_executable(osmesa_program_mesa osmesa_program/lit_scenes.c)
+  target_link_libraries(osmesa_program_mesa PRIVATE ${SYSTEM_OSMESA} m)
+  add_executable(osmesa_program_fixedgl osmesa_program/lit_scenes.c)
+  target_link_libraries(osmesa_program_fixedgl PRIVATE fixedgl_osmesa m)
+  foreach(scene 0 1 2 3)
+    add_test(NAME osmesa_program.scene${scene}
+      COMMAND ${CMAKE_COMMAND} -DMESA_PROGRAM=$<TARGET_FILE:osmesa_program_mesa>
+              -DFIXEDGL_PROGRAM=$<TARGET_FILE:osmesa_program_fixedgl> -DSCENE=${scene}
+              -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/osmesa_program/compare.cmake)
+    set_tests_properties(osmesa_program.scene${scene} PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe")
+  endforeach()
+endif()
