@@ -15,4 +15,7 @@ echo "== sanitizer build (AddressSanitizer + UndefinedBehaviorSanitizer)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
+# Under the sanitizers the conformance scenes check fixedgl's memory safety, not
+# speed or the second opinion: one timed repetition, no softpipe run.
+export CONF_SOFTPIPE=0 CONF_REPS=1 CONF_MIN_TIME_MS=0
 run build-asan -DCMAKE_BUILD_TYPE=Debug -DFIXEDGL_SANITIZE=ON -DFIXEDGL_BUILD_BENCH=OFF
