@@ -57,7 +57,10 @@ static inline float clampVertexColor(float x) {
 // llvmpipe's log2 (lp_build_log2_approx with edge cases): exponent + t*P(t^2),
 // t = (m-1)/(m+1), degree-4 polynomial, final step fused.
 static inline float log2Llvmpipe(float x) {
-  if (std::isnan(x) || x < 0.0f) return NAN;
+  // Edge cases as llvmpipe selects them: x < 0 -> NaN, x == 0 -> -inf, +inf -> +inf.
+  // A NaN input matches none of them and goes through the polynomial on its bit
+  // pattern (exponent field 255): a finite result, e.g. 128.58 for 0x7fc00000.
+  if (x < 0.0f) return NAN;
   if (x == 0.0f) return -INFINITY;
   if (x == INFINITY) return INFINITY;
   const uint32_t bits = std::bit_cast<uint32_t>(x);
