@@ -2,11 +2,12 @@
 # Installs everything fixedgl builds, tests and compares against, from Debian 12's archive.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git python3
   libosmesa6-dev libgl-dev libglu1-mesa-dev mesa-common-dev khronos-api
   libglfw3-dev libglm-dev libopenimageio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 sudo_cmd=()
 if [[ $(id -u) -ne 0 ]]; then

@@ -256,11 +256,17 @@ GLAPI void GLAPIENTRY glMaterialfv(GLenum face, GLenum p, const GLfloat* v) { FG
 GLAPI void GLAPIENTRY glMaterialiv(GLenum face, GLenum p, const GLint* v) {
   FGL_CTX(glMaterialiv);
   if (!v) return;
-  float f[4] = {float(v[0]), 0, 0, 0};
-  if (p != GL_SHININESS && p != GL_COLOR_INDEXES)
-    for (int i = 0; i < 4; ++i) f[i] = intToFloat(v[i]);
-  else if (p == GL_COLOR_INDEXES)
-    for (int i = 0; i < 3; ++i) f[i] = float(v[i]);
+  // Reads only what the pname takes, as the reference does: an invalid pname
+  // reads nothing (it used to read 4 ints) and the engine reports GL_INVALID_ENUM.
+  float f[4] = {0, 0, 0, 0};
+  switch (p) {
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION: case GL_AMBIENT_AND_DIFFUSE:
+      for (int i = 0; i < 4; ++i) f[i] = intToFloat(v[i]);
+      break;
+    case GL_SHININESS: f[0] = float(v[0]); break;
+    case GL_COLOR_INDEXES: for (int i = 0; i < 3; ++i) f[i] = float(v[i]); break;
+    default: break;
+  }
   ctx->material(face, p, f, true);
 }
 GLAPI void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) { FGL_CTX(glColorMaterial); ctx->colorMaterial(face, mode); }
@@ -270,7 +276,7 @@ GLAPI void GLAPIENTRY glGetLightiv(GLenum l, GLenum p, GLint* v) {
   FGL_CTX(glGetLightiv);
   if (!v) return;
   float f[4] = {0, 0, 0, 0};
-  ctx->getLight(l, p, f);
+  if (!ctx->getLight(l, p, f)) return;  // an error writes nothing
   const bool color = p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR;
   const int n = (color || p == GL_POSITION) ? 4 : p == GL_SPOT_DIRECTION ? 3 : 1;
   for (int i = 0; i < n; ++i)
@@ -281,7 +287,7 @@ GLAPI void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum p, GLint* v) {
   FGL_CTX(glGetMaterialiv);
   if (!v) return;
   float f[4] = {0, 0, 0, 0};
-  ctx->getMaterial(face, p, f);
+  if (!ctx->getMaterial(face, p, f)) return;  // an error writes nothing (an invalid pname wrote 4 ints)
   const int n = p == GL_SHININESS ? 1 : p == GL_COLOR_INDEXES ? 3 : 4;
   for (int i = 0; i < n; ++i)
     v[i] = n == 4 ? fgl::queryconv::normalizedToInt(f[i]) : fgl::queryconv::roundToInt(f[i]);

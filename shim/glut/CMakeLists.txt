@@ -30,6 +30,11 @@ target_link_libraries(fixedgl_glut PRIVATE fixedgl_osmesa ZLIB::ZLIB ${CMAKE_DL_
 target_link_options(fixedgl_glut PRIVATE "LINKER:--version-script=${FIXEDGL_GLUT_MAP}")
 set_target_properties(fixedgl_glut PROPERTIES OUTPUT_NAME glut VERSION 3.12.0 SOVERSION 3
   LINK_DEPENDS ${FIXEDGL_GLUT_MAP} BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+# Debian 12's freeglut has the SONAME libglut.so.3.12 (older systems: libglut.so.3).
+# Binaries built against the system GLUT need that file name: a symlink answers it.
+add_custom_command(TARGET fixedgl_glut POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:fixedgl_glut> $<TARGET_FILE_DIR:fixedgl_glut>/libglut.so.3.12
+  VERBATIM)
 
 # The same GLUT over the real Mesa OSMesa. DT_RPATH (not RUNPATH) to the system
 # folder keeps libOSMesa.so.8 the system one even when LD_LIBRARY_PATH names build/lib.
@@ -37,7 +42,6 @@ find_library(FIXEDGL_SYSTEM_OSMESA NAMES libOSMesa.so.8 OSMesa PATHS /usr/lib/x8
 if(FIXEDGL_SYSTEM_OSMESA)
   get_filename_component(FIXEDGL_SYSTEM_LIBDIR ${FIXEDGL_SYSTEM_OSMESA} DIRECTORY)
   set(FIXEDGL_MESA_LIB_DIR ${FIXEDGL_LIB_DIR}/mesa)
-  set(FIXEDGL_MESA_LIB_DIR ${FIXEDGL_MESA_LIB_DIR} PARENT_SCOPE)
 
   add_library(fixedgl_glut_mesa SHARED $<TARGET_OBJECTS:fixedgl_glut_core>)
   target_link_libraries(fixedgl_glut_mesa PRIVATE ${FIXEDGL_SYSTEM_OSMESA} ZLIB::ZLIB ${CMAKE_DL_LIBS})
@@ -46,6 +50,9 @@ if(FIXEDGL_SYSTEM_OSMESA)
   set_target_properties(fixedgl_glut_mesa PROPERTIES OUTPUT_NAME glut VERSION 3.12.0 SOVERSION 3
     LIBRARY_OUTPUT_DIRECTORY ${FIXEDGL_MESA_LIB_DIR} LINK_DEPENDS ${FIXEDGL_GLUT_MAP}
     BUILD_RPATH ${FIXEDGL_SYSTEM_LIBDIR} INSTALL_RPATH ${FIXEDGL_SYSTEM_LIBDIR})
+  add_custom_command(TARGET fixedgl_glut_mesa POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:fixedgl_glut_mesa> $<TARGET_FILE_DIR:fixedgl_glut_mesa>/libglut.so.3.12
+    VERBATIM)
 
   foreach(stub IN ITEMS GL OpenGL)
     add_library(fixedgl_mesa_${stub} SHARED src/mesa_gl_stub.c)

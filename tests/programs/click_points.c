@@ -1,7 +1,7 @@
-/* click_points: single-buffered; the display callback only clears, and each
-   left click draws a square at the mouse position straight from the mouse
-   callback (as many course programs do); the right button has a colour menu.
-   Without input it draws nothing: the tests feed clicks and menu choices. */
+/* click_points: single-buffered; the display callback only clears and draws
+   a border, and each left click draws a square at the mouse position straight
+   from the mouse callback (as many course programs do); dragging paints; the
+   right button has a colour menu. The tests feed clicks and menu choices. */
 #include <GL/glut.h>
 #include <GL/glu.h>
 
@@ -11,6 +11,13 @@ static GLfloat red = 1.0f, green = 1.0f, blue = 1.0f;
 static void display(void)
 {
     glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(0.6f, 0.6f, 0.6f);
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(2.5f, 2.5f);
+    glVertex2f((float)width - 2.5f, 2.5f);
+    glVertex2f((float)width - 2.5f, (float)height - 2.5f);
+    glVertex2f(2.5f, (float)height - 2.5f);
+    glEnd();
     glFlush();
 }
 

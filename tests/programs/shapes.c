@@ -1,6 +1,6 @@
 /* shapes: every GLUT solid in the top rows and its wire version below, lit,
    turning a little each frame. */
-#include <GL/glut.h>
+#include <GL/freeglut.h> /* freeglut-only shapes: cylinder, rhombic dodecahedron, sponge */
 #include <GL/glu.h>
 
 static float angle = 20.0f;

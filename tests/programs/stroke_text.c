@@ -1,5 +1,5 @@
 /* stroke_text: GLUT stroke fonts (Roman and MonoRoman), scaled and rotated,
-   with glutStrokeLength used to centre a line. */
+   with glutStrokeLength used to centre a line (GLUT 3.7 API only). */
 #include <GL/glut.h>
 #include <GL/glu.h>
 
@@ -11,7 +11,7 @@ static void centred(void *font, const char *text, float y, float scale)
     glPushMatrix();
     glTranslatef(-0.5f * w * scale, y, 0.0f);
     glScalef(scale, scale, scale);
-    glutStrokeString(font, (const unsigned char *)text);
+    while (*text) glutStrokeCharacter(font, *text++);
     glPopMatrix();
 }
 
@@ -22,22 +22,22 @@ static void display(void)
     glLoadIdentity();
     glLineWidth(2.0f);
     glColor3f(1.0f, 1.0f, 0.3f);
-    centred(GLUT_STROKE_ROMAN, "Hello, GLUT!", 120.0f, 0.35f);
+    centred(GLUT_STROKE_ROMAN, "Hello, GLUT!", 90.0f, 0.35f);
     glLineWidth(1.0f);
     glColor3f(0.5f, 0.9f, 1.0f);
-    centred(GLUT_STROKE_MONO_ROMAN, "0123456789 mono", 40.0f, 0.22f);
+    centred(GLUT_STROKE_MONO_ROMAN, "0123456789 mono", 30.0f, 0.2f);
     glColor3f(1.0f, 0.6f, 0.6f);
     glPushMatrix();
-    glTranslatef(-130.0f, -60.0f, 0.0f);
+    glTranslatef(-170.0f, -50.0f, 0.0f);
     glRotatef(tilt, 0.0f, 0.0f, 1.0f);
-    glScalef(0.18f, 0.18f, 0.18f);
+    glScalef(0.15f, 0.15f, 0.15f);
     for (p = "The quick brown fox\njumps over the lazy dog."; *p; ++p)
         if (*p == '\n') {
             glPopMatrix();
             glPushMatrix();
-            glTranslatef(-130.0f, -100.0f, 0.0f);
+            glTranslatef(-170.0f, -90.0f, 0.0f);
             glRotatef(tilt, 0.0f, 0.0f, 1.0f);
-            glScalef(0.18f, 0.18f, 0.18f);
+            glScalef(0.15f, 0.15f, 0.15f);
         } else {
             glutStrokeCharacter(GLUT_STROKE_ROMAN, *p);
         }

@@ -19,7 +19,7 @@ static void teapot(float x, float y)
 {
     glPushMatrix();
     glTranslatef(x, y, 0.0f);
-    glutSolidTeapot(1.0);
+    glutSolidTeapot(1.5);
     glPopMatrix();
 }
 
@@ -27,20 +27,20 @@ static void display(void)
 {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     /* row 1: metals */
-    material(0.33f, 0.22f, 0.03f, 0.78f, 0.57f, 0.11f, 0.99f, 0.94f, 0.81f, 0.22f); teapot(2.0f, 13.0f);
-    material(0.21f, 0.13f, 0.05f, 0.71f, 0.43f, 0.18f, 0.39f, 0.27f, 0.17f, 0.2f); teapot(7.0f, 13.0f);
-    material(0.25f, 0.25f, 0.25f, 0.4f, 0.4f, 0.4f, 0.77f, 0.77f, 0.77f, 0.6f); teapot(12.0f, 13.0f);
-    material(0.19f, 0.07f, 0.02f, 0.7f, 0.27f, 0.08f, 0.26f, 0.14f, 0.09f, 0.1f); teapot(17.0f, 13.0f);
+    material(0.33f, 0.22f, 0.03f, 0.78f, 0.57f, 0.11f, 0.99f, 0.94f, 0.81f, 0.22f); teapot(2.5f, 13.0f);
+    material(0.21f, 0.13f, 0.05f, 0.71f, 0.43f, 0.18f, 0.39f, 0.27f, 0.17f, 0.2f); teapot(7.5f, 13.0f);
+    material(0.25f, 0.25f, 0.25f, 0.4f, 0.4f, 0.4f, 0.77f, 0.77f, 0.77f, 0.6f); teapot(12.5f, 13.0f);
+    material(0.19f, 0.07f, 0.02f, 0.7f, 0.27f, 0.08f, 0.26f, 0.14f, 0.09f, 0.1f); teapot(17.5f, 13.0f);
     /* row 2: stones */
-    material(0.02f, 0.17f, 0.02f, 0.08f, 0.61f, 0.08f, 0.63f, 0.73f, 0.63f, 0.6f); teapot(2.0f, 8.0f);
-    material(0.14f, 0.22f, 0.16f, 0.54f, 0.89f, 0.63f, 0.32f, 0.32f, 0.32f, 0.1f); teapot(7.0f, 8.0f);
-    material(0.05f, 0.05f, 0.07f, 0.18f, 0.17f, 0.23f, 0.33f, 0.33f, 0.35f, 0.3f); teapot(12.0f, 8.0f);
-    material(0.25f, 0.21f, 0.21f, 1.0f, 0.83f, 0.83f, 0.3f, 0.3f, 0.3f, 0.09f); teapot(17.0f, 8.0f);
+    material(0.02f, 0.17f, 0.02f, 0.08f, 0.61f, 0.08f, 0.63f, 0.73f, 0.63f, 0.6f); teapot(2.5f, 8.0f);
+    material(0.14f, 0.22f, 0.16f, 0.54f, 0.89f, 0.63f, 0.32f, 0.32f, 0.32f, 0.1f); teapot(7.5f, 8.0f);
+    material(0.05f, 0.05f, 0.07f, 0.18f, 0.17f, 0.23f, 0.33f, 0.33f, 0.35f, 0.3f); teapot(12.5f, 8.0f);
+    material(0.25f, 0.21f, 0.21f, 1.0f, 0.83f, 0.83f, 0.3f, 0.3f, 0.3f, 0.09f); teapot(17.5f, 8.0f);
     /* row 3: plastics */
-    material(0.0f, 0.0f, 0.0f, 0.01f, 0.01f, 0.01f, 0.5f, 0.5f, 0.5f, 0.25f); teapot(2.0f, 3.0f);
-    material(0.0f, 0.1f, 0.06f, 0.0f, 0.51f, 0.51f, 0.5f, 0.5f, 0.5f, 0.25f); teapot(7.0f, 3.0f);
-    material(0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.7f, 0.6f, 0.6f, 0.25f); teapot(12.0f, 3.0f);
-    material(0.0f, 0.0f, 0.0f, 0.55f, 0.55f, 0.55f, 0.7f, 0.7f, 0.7f, 0.25f); teapot(17.0f, 3.0f);
+    material(0.0f, 0.0f, 0.0f, 0.01f, 0.01f, 0.01f, 0.5f, 0.5f, 0.5f, 0.25f); teapot(2.5f, 3.0f);
+    material(0.0f, 0.1f, 0.06f, 0.0f, 0.51f, 0.51f, 0.5f, 0.5f, 0.5f, 0.25f); teapot(7.5f, 3.0f);
+    material(0.0f, 0.0f, 0.0f, 0.5f, 0.0f, 0.0f, 0.7f, 0.6f, 0.6f, 0.25f); teapot(12.5f, 3.0f);
+    material(0.0f, 0.0f, 0.0f, 0.55f, 0.55f, 0.55f, 0.7f, 0.7f, 0.7f, 0.25f); teapot(17.5f, 3.0f);
     glFlush();
 }
 
@@ -49,10 +49,10 @@ static void reshape(int w, int h)
     glViewport(0, 0, w, h);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    if (w <= h)
-        glOrtho(0.0, 19.0, 0.0, 19.0 * h / w, -10.0, 10.0);
+    if (w * 16 <= h * 20)
+        glOrtho(0.0, 20.0, 0.0, 20.0 * h / w, -10.0, 10.0);
     else
-        glOrtho(0.0, 19.0 * w / h, 0.0, 16.0, -10.0, 10.0);
+        glOrtho(0.0, 16.0 * w / h, 0.0, 16.0, -10.0, 10.0);
     glMatrixMode(GL_MODELVIEW);
 }
 

@@ -8,6 +8,7 @@
 //   FIXEDGL_GLUT_FRAME_MS  virtual milliseconds per frame (default 16)
 //   FIXEDGL_GLUT_PNG       rgb (default) | rgba
 //   FIXEDGL_GLUT_EVENTS    event script file (see README.md)
+//   FIXEDGL_GLUT_QUIET     set: no note on stderr when FIXEDGL_GLUT_OUTPUT is unset
 #include <zlib.h>
 
 #include <algorithm>
@@ -149,7 +150,6 @@ void parseScript(const std::string& path, std::vector<ScriptEvent>& out) {
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    if (size_t hash = line.find("//"); hash != std::string::npos) line.resize(hash);
     std::vector<std::string> t;
     {
       std::istringstream ss(line);
@@ -157,6 +157,14 @@ void parseScript(const std::string& path, std::vector<ScriptEvent>& out) {
       while (ss >> w) t.push_back(w);
     }
     if (t.empty() || t[0][0] == '#') continue;
+    // A token starting with '#' begins a comment, except the key of "key #CODE" / "key #".
+    for (size_t k = 1; k < t.size(); ++k) {
+      const bool keyArg = k == 3 && (lower(t[2]) == "key" || lower(t[2]) == "keyup");
+      if (t[k][0] == '#' && !keyArg) {
+        t.resize(k);
+        break;
+      }
+    }
     try {
       if (lower(t[0]) != "frame" || t.size() < 3) throw ScriptError{"expected 'frame N EVENT ...'"};
       int first = 0, last = 0;
@@ -317,6 +325,9 @@ void loadHeadlessConfig() {
     std::fclose(f);
     std::remove(probe.c_str());
   }
+  if (c.output.empty() && !env("FIXEDGL_GLUT_QUIET"))
+    std::fprintf(stderr, "fixedgl glut: headless run of %d frame(s); set FIXEDGL_GLUT_OUTPUT=DIR to save them as PNG\n",
+                 c.frames);
   if (const char* v = env("FIXEDGL_GLUT_EVENTS")) {
     parseScript(v, c.events);
     for (const ScriptEvent& e : c.events)

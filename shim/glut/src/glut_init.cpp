@@ -11,8 +11,10 @@
 namespace fglut {
 
 State& state() {
-  static State s;
-  return s;
+  // Never destroyed: programs leave through exit() from inside callbacks, and
+  // the windows (and their contexts) stay valid, and reachable, until the end.
+  static State* s = new State;
+  return *s;
 }
 
 namespace {
@@ -272,8 +274,8 @@ int glutGet(GLenum what) {
     case GLUT_MENU_NUM_ITEMS: return s.currentMenu ? static_cast<int>(s.currentMenu->entries.size()) : 0;
     case GLUT_WINDOW_X: return w ? w->x : 0;
     case GLUT_WINDOW_Y: return w ? w->y : 0;
-    case GLUT_WINDOW_WIDTH: return w ? (w->requestW > 0 ? w->requestW : w->width) : 0;
-    case GLUT_WINDOW_HEIGHT: return w ? (w->requestH > 0 ? w->requestH : w->height) : 0;
+    case GLUT_WINDOW_WIDTH: return w ? w->width : 0;  // a pending glutReshapeWindow applies in the main loop
+    case GLUT_WINDOW_HEIGHT: return w ? w->height : 0;
     case GLUT_WINDOW_BORDER_WIDTH: return 0;
     case GLUT_WINDOW_HEADER_HEIGHT: return 0;
     case GLUT_WINDOW_BUFFER_SIZE: return glInt(GL_RED_BITS) + glInt(GL_GREEN_BITS) + glInt(GL_BLUE_BITS) + glInt(GL_ALPHA_BITS);

@@ -206,7 +206,7 @@ void destroyWindow(Window* w);
 
 // Headless back end
 void loadHeadlessConfig();  // from the environment; exits with a message on bad values
-void runFrame();            // one tick of the main loop
+void runFrame(bool withIdle);  // one frame of the main loop (glutMainLoop: with idle)
 void present(Window* w);    // glutSwapBuffers
 [[noreturn]] void finishRun();  // budget reached: exit(0)
 bool writePng(const std::string& path, int width, int height, const uint8_t* rgbaTopDown, bool alpha, std::string* err);

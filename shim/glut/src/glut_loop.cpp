@@ -7,7 +7,7 @@
 //   2. timers that are due;
 //   3. per window: reshape (if the size changed; always before the first
 //      display), then display if a redisplay is pending;
-//   4. the idle callback;
+//   4. the idle callback (glutMainLoop only; glutMainLoopEvent does 1-3 and 5);
 //   5. capture: every visible top-level window's image (double-buffered: the
 //      last swapped image; single-buffered: the buffer itself after glFinish,
 //      since a glFlush inside libGL cannot be intercepted), with sub-windows
@@ -304,9 +304,8 @@ void endFrame() {
   s.nowMs = static_cast<long long>(s.frame) * s.headless.frameMs;
 }
 
-}  // namespace
-
-void runFrame() {
+// glutMainLoopEvent's work: window work and events, timers, reshape/display.
+void processEvents() {
   State& s = state();
   s.nowMs = static_cast<long long>(s.frame) * s.headless.frameMs;
   applyWindowWork();
@@ -317,7 +316,16 @@ void runFrame() {
   }
   fireTimers();
   displayWindows();
-  if (s.idle) s.idle();
+}
+
+}  // namespace
+
+void runFrame(bool withIdle) {
+  State& s = state();
+  processEvents();
+  // As in freeglut, the idle callback belongs to glutMainLoop (not to
+  // glutMainLoopEvent) and still runs in the iteration that left the loop.
+  if (withIdle && s.idle && !s.windows.empty()) s.idle();
   endFrame();
 }
 
@@ -354,7 +362,7 @@ void glutMainLoop(void) {
     if (!w->cb.display) error(" ERROR:  No display callback registered for window %d", id);
   s.inMainLoop = true;
   s.leaveMainLoop = false;
-  while (!s.leaveMainLoop && !s.windows.empty()) runFrame();
+  while (!s.leaveMainLoop && !s.windows.empty()) runFrame(true);
   s.inMainLoop = false;
   s.leaveMainLoop = false;
   const int action = s.actionOnWindowClose;
@@ -364,7 +372,7 @@ void glutMainLoop(void) {
 
 void glutMainLoopEvent(void) {
   requireInit("glutMainLoopEvent");
-  runFrame();
+  runFrame(false);
 }
 
 void glutLeaveMainLoop(void) {

@@ -32,44 +32,62 @@ void normal(V3 n) { glNormal3f(float(n.x), float(n.y), float(n.z)); }
 void vertex(V3 p) { glVertex3f(float(p.x), float(p.y), float(p.z)); }
 
 // ------------------------------------------------------------ polyhedra
-// A convex polyhedron given by its vertices and its face normal directions:
-// each face is the set of vertices farthest along its normal, ordered
-// counter-clockwise around the normal.
+// A convex polyhedron from its vertices: the face planes are found as the
+// planes through three vertices with every vertex on one side; each face is
+// the set of vertices on its plane, ordered counter-clockwise around the
+// outward normal.
 struct Polyhedron {
   std::vector<V3> vertices;
   std::vector<std::vector<int>> faces;
   std::vector<V3> normals;
 };
 
-Polyhedron buildPolyhedron(const std::vector<V3>& verts, const std::vector<V3>& dirs) {
+Polyhedron buildPolyhedron(const std::vector<V3>& verts) {
   Polyhedron p;
   p.vertices = verts;
-  for (V3 d : dirs) {
-    V3 n = normalize(d);
-    double best = -1e300;
-    for (V3 v : verts) best = std::max(best, dot(v, n));
-    std::vector<int> face;
-    V3 c{0, 0, 0};
-    for (size_t i = 0; i < verts.size(); ++i)
-      if (dot(verts[i], n) > best - 1e-9) {
-        face.push_back(int(i));
-        c = c + verts[i];
+  const double eps = 1e-9;
+  const size_t n = verts.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      for (size_t k = j + 1; k < n; ++k) {
+        V3 nrm = cross(verts[j] - verts[i], verts[k] - verts[i]);
+        if (dot(nrm, nrm) < 1e-18) continue;
+        nrm = normalize(nrm);
+        bool below = true, above = true;
+        for (V3 v : verts) {
+          const double d = dot(v - verts[i], nrm);
+          if (d > eps) below = false;
+          if (d < -eps) above = false;
+        }
+        if (!below && !above) continue;
+        if (!below) nrm = nrm * -1.0;  // make it outward
+        bool seen = false;
+        for (V3 m : p.normals)
+          if (dot(m, nrm) > 1.0 - 1e-9) seen = true;
+        if (seen) continue;
+        const double best = dot(verts[i], nrm);
+        std::vector<int> face;
+        V3 c{0, 0, 0};
+        for (size_t q = 0; q < n; ++q)
+          if (dot(verts[q], nrm) > best - 1e-7) {
+            face.push_back(int(q));
+            c = c + verts[q];
+          }
+        c = c * (1.0 / double(face.size()));
+        // Order by angle around the normal.
+        const V3 u = normalize(verts[size_t(face[0])] - c);
+        const V3 w = cross(nrm, u);
+        std::vector<std::pair<double, int>> order;
+        for (int q : face) {
+          const V3 r = verts[size_t(q)] - c;
+          order.push_back({std::atan2(dot(r, w), dot(r, u)), q});
+        }
+        std::sort(order.begin(), order.end());
+        face.clear();
+        for (auto& [a, q] : order) face.push_back(q);
+        p.faces.push_back(face);
+        p.normals.push_back(nrm);
       }
-    c = c * (1.0 / double(face.size()));
-    // Order by angle around n.
-    V3 u = normalize(verts[size_t(face[0])] - c);
-    V3 w = cross(n, u);
-    std::vector<std::pair<double, int>> order;
-    for (int i : face) {
-      V3 r = verts[size_t(i)] - c;
-      order.push_back({std::atan2(dot(r, w), dot(r, u)), i});
-    }
-    std::sort(order.begin(), order.end());
-    face.clear();
-    for (auto& [a, i] : order) face.push_back(i);
-    p.faces.push_back(face);
-    p.normals.push_back(n);
-  }
   return p;
 }
 
@@ -101,20 +119,14 @@ const Polyhedron& tetrahedron() {
   static const Polyhedron p = [] {
     // Radius 1, one vertex on +z.
     const double a = std::sqrt(8.0) / 3.0, b = std::sqrt(2.0) / 3.0, c = std::sqrt(6.0) / 3.0, d = 1.0 / 3.0;
-    std::vector<V3> v = {{0, 0, 1}, {a, 0, -d}, {-b, c, -d}, {-b, -c, -d}};
-    std::vector<V3> n;
-    for (V3 x : v) n.push_back(x * -1.0);
-    return buildPolyhedron(v, n);
+    return buildPolyhedron({{0, 0, 1}, {a, 0, -d}, {-b, c, -d}, {-b, -c, -d}});
   }();
   return p;
 }
 
 const Polyhedron& octahedron() {
   static const Polyhedron p = [] {
-    std::vector<V3> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    std::vector<V3> n;
-    for (int s = 0; s < 8; ++s) n.push_back({(s & 1) ? -1.0 : 1.0, (s & 2) ? -1.0 : 1.0, (s & 4) ? -1.0 : 1.0});
-    return buildPolyhedron(v, n);
+    return buildPolyhedron({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}});
   }();
   return p;
 }
@@ -145,12 +157,12 @@ std::vector<V3> dodecahedronVertices() {
 }
 
 const Polyhedron& icosahedron() {
-  static const Polyhedron p = buildPolyhedron(icosahedronVertices(), dodecahedronVertices());
+  static const Polyhedron p = buildPolyhedron(icosahedronVertices());
   return p;
 }
 
 const Polyhedron& dodecahedron() {
-  static const Polyhedron p = buildPolyhedron(dodecahedronVertices(), icosahedronVertices());
+  static const Polyhedron p = buildPolyhedron(dodecahedronVertices());
   return p;
 }
 
@@ -163,14 +175,7 @@ const Polyhedron& rhombicDodecahedron() {
     std::vector<V3> v = {{0, 0, 1}, {0, 0, -1}};
     for (V3 a : std::vector<V3>{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}}) v.push_back(turn(a));
     for (int s = 0; s < 8; ++s) v.push_back(turn({(s & 1) ? -0.5 : 0.5, (s & 2) ? -0.5 : 0.5, (s & 4) ? -0.5 : 0.5}));
-    std::vector<V3> n;
-    for (int s = 0; s < 4; ++s) {
-      const double a = (s & 1) ? -1.0 : 1.0, b = (s & 2) ? -1.0 : 1.0;
-      n.push_back(turn({a, b, 0}));
-      n.push_back(turn({a, 0, b}));
-      n.push_back(turn({0, a, b}));
-    }
-    return buildPolyhedron(v, n);
+    return buildPolyhedron(v);
   }();
   return p;
 }
@@ -179,8 +184,7 @@ const Polyhedron& cube() {
   static const Polyhedron p = [] {
     std::vector<V3> v;
     for (int s = 0; s < 8; ++s) v.push_back({(s & 1) ? -0.5 : 0.5, (s & 2) ? -0.5 : 0.5, (s & 4) ? -0.5 : 0.5});
-    std::vector<V3> n = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
-    return buildPolyhedron(v, n);
+    return buildPolyhedron(v);
   }();
   return p;
 }

@@ -1,0 +1,133 @@
+# Teaching programs, built exactly as a student builds them
+# (cc prog.c -lGL -lGLU -lglut -lm) but against fixedgl's libGL.so.1 and
+# libglut.so.3, and run headless: each test runs a program for a few frames on
+# fixedgl and checks the PNGs; with the Mesa-backed GLUT available, the same
+# binary runs again with LD_LIBRARY_PATH=build/lib/mesa (real Mesa for every gl*
+# call, same GLUT code) and the frames are compared pixel for pixel.
+find_library(FIXEDGL_PROGRAMS_GLU NAMES GLU)
+if(NOT FIXEDGL_PROGRAMS_GLU)
+  message(WARNING "tests/programs: libGLU not found (Debian: libglu1-mesa-dev); teaching programs disabled")
+  return()
+endif()
+
+set(FIXEDGL_PROGRAMS_OUT ${CMAKE_CURRENT_BINARY_DIR}/frames)
+set(FIXEDGL_PROGRAMS_DRIVER ${CMAKE_CURRENT_LIST_DIR}/run_program.cmake)
+set(FIXEDGL_PROGRAMS_TOOL "")
+if(TARGET fixedgl_glut_frames)
+  set(FIXEDGL_PROGRAMS_TOOL $<TARGET_FILE:fixedgl_glut_frames>)
+endif()
+
+# fixedgl_program(NAME FRAMES [EVENTS file] [BLANK_BEFORE k])
+function(fixedgl_program name frames)
+  cmake_parse_arguments(P "" "EVENTS;BLANK_BEFORE" "" ${ARGN})
+  add_executable(prog_${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.c)
+  set_target_properties(prog_${name} PROPERTIES OUTPUT_NAME ${name}
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(prog_${name} PRIVATE fixedgl_gl ${FIXEDGL_PROGRAMS_GLU} fixedgl_glut m)
+  set(events "")
+  if(P_EVENTS)
+    set(events -DEVENTS=${CMAKE_CURRENT_LIST_DIR}/${P_EVENTS})
+  endif()
+  set(blank "")
+  if(P_BLANK_BEFORE)
+    set(blank -DBLANK_BEFORE=${P_BLANK_BEFORE})
+  endif()
+  add_test(NAME glut_program_${name}
+    COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_${name}> -DOUT=${FIXEDGL_PROGRAMS_OUT}/fixedgl/${name}
+            -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL} -P ${FIXEDGL_PROGRAMS_DRIVER})
+  set_tests_properties(glut_program_${name} PROPERTIES LABELS "glut;programs" TIMEOUT 120
+    FIXTURES_SETUP glut_frames_fixedgl_${name})
+  if(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames)
+    add_test(NAME glut_program_${name}_mesa
+      COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_${name}> -DOUT=${FIXEDGL_PROGRAMS_OUT}/mesa/${name}
+              -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL}
+              -DMESA_LIB_DIR=${FIXEDGL_LIB_DIR}/mesa -P ${FIXEDGL_PROGRAMS_DRIVER})
+    set_tests_properties(glut_program_${name}_mesa PROPERTIES LABELS "glut;programs;mesa" TIMEOUT 120
+      FIXTURES_SETUP glut_frames_mesa_${name})
+    add_test(NAME glut_compare_${name}
+      COMMAND $<TARGET_FILE:fixedgl_glut_frames> compare ${FIXEDGL_PROGRAMS_OUT}/fixedgl/${name}
+              ${FIXEDGL_PROGRAMS_OUT}/mesa/${name})
+    set_tests_properties(glut_compare_${name} PROPERTIES LABELS "glut;programs;mesa;compare" TIMEOUT 60
+      FIXTURES_REQUIRED "glut_frames_fixedgl_${name};glut_frames_mesa_${name}")
+  endif()
+endfunction()
+
+fixedgl_program(hello 2)
+fixedgl_program(spin_cube 6)
+fixedgl_program(smooth 2)
+fixedgl_program(lit_sphere 2)
+fixedgl_program(teapot_grid 2)
+fixedgl_program(moving_light 8)
+fixedgl_program(robot_arm 10 EVENTS robot_arm.events)
+fixedgl_program(stroke_text 4)
+fixedgl_program(shapes 3)
+fixedgl_program(planet 7 EVENTS planet.events)
+fixedgl_program(click_points 7 EVENTS click_points.events)
+fixedgl_program(subwindows 4)
+
+# Bitmap text needs glRasterPos/glBitmap. Until fixedgl's libGL exports them the
+# program cannot link against it; it is then built against the Mesa stub only,
+# to check the bitmap fonts on the real GL.
+file(GLOB_RECURSE _fixedgl_gl_sources ${PROJECT_SOURCE_DIR}/shim/gl/*)
+set(_fixedgl_has_rasterpos FALSE)
+set(_fixedgl_has_bitmap FALSE)
+foreach(f IN LISTS _fixedgl_gl_sources)
+  file(STRINGS ${f} _hits REGEX "glRasterPos2i")
+  if(_hits)
+    set(_fixedgl_has_rasterpos TRUE)
+  endif()
+  file(STRINGS ${f} _hits REGEX "glBitmap")
+  if(_hits)
+    set(_fixedgl_has_bitmap TRUE)
+  endif()
+endforeach()
+if(_fixedgl_has_rasterpos AND _fixedgl_has_bitmap)
+  fixedgl_program(bitmap_text 2)
+elseif(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames)
+  add_executable(prog_bitmap_text_mesa ${CMAKE_CURRENT_LIST_DIR}/bitmap_text.c)
+  set_target_properties(prog_bitmap_text_mesa PROPERTIES OUTPUT_NAME bitmap_text_mesa
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(prog_bitmap_text_mesa PRIVATE fixedgl_mesa_GL ${FIXEDGL_PROGRAMS_GLU} fixedgl_glut_mesa
+    ${FIXEDGL_SYSTEM_OSMESA} m)
+  add_test(NAME glut_program_bitmap_text_mesa_only
+    COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_bitmap_text_mesa> -DOUT=${FIXEDGL_PROGRAMS_OUT}/mesa/bitmap_text
+            -DFRAMES=2 -DTOOL=${FIXEDGL_PROGRAMS_TOOL} -DMESA_LIB_DIR=${FIXEDGL_LIB_DIR}/mesa
+            -P ${FIXEDGL_PROGRAMS_DRIVER})
+  set_tests_properties(glut_program_bitmap_text_mesa_only PROPERTIES LABELS "glut;programs;mesa" TIMEOUT 120)
+endif()
+
+# The headless back end's error handling: bad settings stop the program with a
+# clear message and a non-zero exit (2).
+set(_bad_env
+  "frames|FIXEDGL_GLUT_FRAMES=abc|FIXEDGL_GLUT_FRAMES='abc'"
+  "size|FIXEDGL_GLUT_SIZE=640by480|FIXEDGL_GLUT_SIZE='640by480'"
+  "backend|FIXEDGL_GLUT_BACKEND=vulkan|FIXEDGL_GLUT_BACKEND='vulkan'"
+  "output|FIXEDGL_GLUT_OUTPUT=/proc/fixedgl-no-such-folder|cannot create the folder"
+  "events|FIXEDGL_GLUT_EVENTS=${CMAKE_CURRENT_LIST_DIR}/bad.events|bad.events:2: unknown special key 'NOPE'")
+foreach(case IN LISTS _bad_env)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 what)
+  list(GET parts 1 setting)
+  list(GET parts 2 message)
+  add_test(NAME glut_headless_rejects_bad_${what}
+    COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_hello> -DFRAMES=1 -DENV=${setting} -DEXPECT_RC=2
+            "-DEXPECT_ERR=${message}" -P ${FIXEDGL_PROGRAMS_DRIVER})
+  set_tests_properties(glut_headless_rejects_bad_${what} PROPERTIES LABELS "glut" TIMEOUT 60)
+endforeach()
+
+# The GLUT's own tests (built in shim/glut/tests).
+if(TARGET glut_shapes_test)
+  add_test(NAME glut_shapes COMMAND glut_shapes_test)
+  set_tests_properties(glut_shapes PROPERTIES LABELS "unit;glut" TIMEOUT 60)
+endif()
+if(TARGET glut_api_test)
+  set(_api_env FIXEDGL_GLUT_FRAMES=8 FIXEDGL_GLUT_SCREEN=640x480 FIXEDGL_GLUT_QUIET=1
+    FIXEDGL_GLUT_EVENTS=${FIXEDGL_GLUT_TESTS_DIR}/api_test.events)
+  add_test(NAME glut_api COMMAND ${CMAKE_COMMAND} -E env ${_api_env} $<TARGET_FILE:glut_api_test>)
+  set_tests_properties(glut_api PROPERTIES LABELS "unit;glut" TIMEOUT 60)
+  if(TARGET fixedgl_glut_mesa)
+    add_test(NAME glut_api_mesa COMMAND ${CMAKE_COMMAND} -E env ${_api_env} LD_LIBRARY_PATH=${FIXEDGL_LIB_DIR}/mesa
+      GALLIUM_DRIVER=llvmpipe $<TARGET_FILE:glut_api_test>)
+    set_tests_properties(glut_api_mesa PROPERTIES LABELS "unit;glut;mesa" TIMEOUT 60)
+  endif()
+endif()
