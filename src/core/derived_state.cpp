@@ -307,10 +307,12 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
     // GL scissor box (y up) to the Y-down pixel space.
     const int64_t sx0 = st.scissor.x, sx1 = int64_t(st.scissor.x) + st.scissor.width - 1;
     const int64_t gy0 = st.scissor.y, gy1 = int64_t(st.scissor.y) + st.scissor.height - 1;
-    fs.xmin = static_cast<int>(std::max<int64_t>(fs.xmin, sx0));
-    fs.xmax = static_cast<int>(std::min<int64_t>(fs.xmax, sx1));
-    fs.ymin = static_cast<int>(std::max<int64_t>(fs.ymin, int64_t(fb.height) - 1 - gy1));
-    fs.ymax = static_cast<int>(std::min<int64_t>(fs.ymax, int64_t(fb.height) - 1 - gy0));
+    // Clamped to [-1, size] before narrowing to int: an empty box (x = INT_MIN,
+    // width 0) must stay empty rather than wrap around to the whole buffer.
+    fs.xmin = static_cast<int>(std::min<int64_t>(std::max<int64_t>(fs.xmin, sx0), fb.width));
+    fs.xmax = static_cast<int>(std::max<int64_t>(std::min<int64_t>(fs.xmax, sx1), -1));
+    fs.ymin = static_cast<int>(std::min<int64_t>(std::max<int64_t>(fs.ymin, int64_t(fb.height) - 1 - gy1), fb.height));
+    fs.ymax = static_cast<int>(std::max<int64_t>(std::min<int64_t>(fs.ymax, int64_t(fb.height) - 1 - gy0), -1));
   }
   d.drawsNothing = fs.drawsNothing() || (mask == 0 && !(fs.depthTest && fs.depthWrite));
 

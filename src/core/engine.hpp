@@ -88,8 +88,9 @@ class Engine {
   void material(GLenum face, GLenum pname, const float* params, bool vectorCall);
   void colorMaterial(GLenum face, GLenum mode);
   void shadeModel(GLenum mode);
-  void getLight(GLenum light, GLenum pname, float* params);
-  void getMaterial(GLenum face, GLenum pname, float* params);
+  // False (and nothing written) when the query is an error.
+  bool getLight(GLenum light, GLenum pname, float* params);
+  bool getMaterial(GLenum face, GLenum pname, float* params);
 
   // --- rasterisation ---
   void cullFace(GLenum mode);

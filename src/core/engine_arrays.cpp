@@ -336,16 +336,20 @@ void Engine::interleavedArrays(GLenum format, GLsizei stride, const void* ptr) {
   const int pn = pc + colorBytes;
   const int pv = pn + (normal ? 3 * f : 0);
   const int s = stride != 0 ? stride : pv + vs * f;
-  const uint8_t* base = static_cast<const uint8_t*>(ptr);
+  // Integer arithmetic: ptr may be null (nothing to draw from, but legal), and
+  // offsetting a null pointer is undefined behaviour.
+  const auto at = [ptr](int offset) {
+    return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(ptr) + static_cast<uintptr_t>(offset));
+  };
   flushVertices();
   ClientArrays& A = st_.arrays;
   A.texCoord.enabled = tc != 0;
-  if (tc) A.texCoord = {true, tc, GL_FLOAT, s, base};
+  if (tc) A.texCoord = {true, tc, GL_FLOAT, s, ptr};
   A.color.enabled = cs != 0;
-  if (cs) A.color = {true, cs, ctype, s, base + pc};
+  if (cs) A.color = {true, cs, ctype, s, at(pc)};
   A.normal.enabled = normal;
-  if (normal) A.normal = {true, 3, GL_FLOAT, s, base + pn};
-  A.vertex = {true, vs, GL_FLOAT, s, base + pv};
+  if (normal) A.normal = {true, 3, GL_FLOAT, s, at(pn)};
+  A.vertex = {true, vs, GL_FLOAT, s, at(pv)};
   A.edgeFlag.enabled = false;
   A.index.enabled = false;
 }

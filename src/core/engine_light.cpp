@@ -116,8 +116,12 @@ void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
       ls.twoSide = p[0] != 0.0f;
       return;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
-      const GLenum v = static_cast<GLenum>(p[0]);
-      if (v != GL_SINGLE_COLOR && v != GL_SEPARATE_SPECULAR_COLOR) {
+      // Compared as floats, as the reference does (converting NaN or a huge value
+      // to GLenum first would be undefined, and 33273.5 must not pass as 33273).
+      const GLenum v = p[0] == static_cast<float>(GL_SINGLE_COLOR)             ? GL_SINGLE_COLOR
+                       : p[0] == static_cast<float>(GL_SEPARATE_SPECULAR_COLOR) ? GL_SEPARATE_SPECULAR_COLOR
+                                                                                : GL_NONE;
+      if (v == GL_NONE) {
         recordError(GL_INVALID_ENUM);
         return;
       }
@@ -202,44 +206,44 @@ void Engine::colorMaterial(GLenum face, GLenum mode) {
   updateColorMaterialFromCurrent();
 }
 
-void Engine::getLight(GLenum lightId, GLenum pname, float* out) {
-  if (rejectInsideBeginEnd()) return;
+bool Engine::getLight(GLenum lightId, GLenum pname, float* out) {
+  if (rejectInsideBeginEnd()) return false;
   if (lightId < GL_LIGHT0 || lightId >= GL_LIGHT0 + kMaxLights) {
     recordError(GL_INVALID_ENUM);
-    return;
+    return false;
   }
   const Light& l = st_.lighting.lights[lightId - GL_LIGHT0];
   switch (pname) {
-    case GL_AMBIENT: std::memcpy(out, l.ambient.data(), 16); return;
-    case GL_DIFFUSE: std::memcpy(out, l.diffuse.data(), 16); return;
-    case GL_SPECULAR: std::memcpy(out, l.specular.data(), 16); return;
-    case GL_POSITION: std::memcpy(out, l.eyePosition.data(), 16); return;
-    case GL_SPOT_DIRECTION: std::memcpy(out, l.eyeSpotDirection.data(), 12); return;
-    case GL_SPOT_EXPONENT: out[0] = l.spotExponent; return;
-    case GL_SPOT_CUTOFF: out[0] = l.spotCutoff; return;
-    case GL_CONSTANT_ATTENUATION: out[0] = l.constantAttenuation; return;
-    case GL_LINEAR_ATTENUATION: out[0] = l.linearAttenuation; return;
-    case GL_QUADRATIC_ATTENUATION: out[0] = l.quadraticAttenuation; return;
-    default: recordError(GL_INVALID_ENUM); return;
+    case GL_AMBIENT: std::memcpy(out, l.ambient.data(), 16); return true;
+    case GL_DIFFUSE: std::memcpy(out, l.diffuse.data(), 16); return true;
+    case GL_SPECULAR: std::memcpy(out, l.specular.data(), 16); return true;
+    case GL_POSITION: std::memcpy(out, l.eyePosition.data(), 16); return true;
+    case GL_SPOT_DIRECTION: std::memcpy(out, l.eyeSpotDirection.data(), 12); return true;
+    case GL_SPOT_EXPONENT: out[0] = l.spotExponent; return true;
+    case GL_SPOT_CUTOFF: out[0] = l.spotCutoff; return true;
+    case GL_CONSTANT_ATTENUATION: out[0] = l.constantAttenuation; return true;
+    case GL_LINEAR_ATTENUATION: out[0] = l.linearAttenuation; return true;
+    case GL_QUADRATIC_ATTENUATION: out[0] = l.quadraticAttenuation; return true;
+    default: recordError(GL_INVALID_ENUM); return false;
   }
 }
 
-void Engine::getMaterial(GLenum face, GLenum pname, float* out) {
-  if (rejectInsideBeginEnd()) return;
+bool Engine::getMaterial(GLenum face, GLenum pname, float* out) {
+  if (rejectInsideBeginEnd()) return false;
   if (face != GL_FRONT && face != GL_BACK) {
     recordError(GL_INVALID_ENUM);
-    return;
+    return false;
   }
   flushVertices();
   const Material& m = st_.lighting.material[face == GL_FRONT ? 0 : 1];
   switch (pname) {
-    case GL_AMBIENT: std::memcpy(out, m.ambient.data(), 16); return;
-    case GL_DIFFUSE: std::memcpy(out, m.diffuse.data(), 16); return;
-    case GL_SPECULAR: std::memcpy(out, m.specular.data(), 16); return;
-    case GL_EMISSION: std::memcpy(out, m.emission.data(), 16); return;
-    case GL_SHININESS: out[0] = m.shininess; return;
-    case GL_COLOR_INDEXES: std::memcpy(out, m.colorIndexes.data(), 12); return;
-    default: recordError(GL_INVALID_ENUM); return;
+    case GL_AMBIENT: std::memcpy(out, m.ambient.data(), 16); return true;
+    case GL_DIFFUSE: std::memcpy(out, m.diffuse.data(), 16); return true;
+    case GL_SPECULAR: std::memcpy(out, m.specular.data(), 16); return true;
+    case GL_EMISSION: std::memcpy(out, m.emission.data(), 16); return true;
+    case GL_SHININESS: out[0] = m.shininess; return true;
+    case GL_COLOR_INDEXES: std::memcpy(out, m.colorIndexes.data(), 12); return true;
+    default: recordError(GL_INVALID_ENUM); return false;
   }
 }
 

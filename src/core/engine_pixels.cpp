@@ -109,8 +109,9 @@ void Engine::clear(GLbitfield mask) {
   if (st_.scissor.enabled) {
     x0 = std::max(x0, st_.scissor.x);
     y0 = std::max(y0, st_.scissor.y);
-    x1 = static_cast<int>(std::min<int64_t>(x1, int64_t(st_.scissor.x) + st_.scissor.width - 1));
-    y1 = static_cast<int>(std::min<int64_t>(y1, int64_t(st_.scissor.y) + st_.scissor.height - 1));
+    // Clamped at -1 before narrowing: x = INT_MIN with width 0 must not wrap to INT_MAX.
+    x1 = static_cast<int>(std::max<int64_t>(std::min<int64_t>(x1, int64_t(st_.scissor.x) + st_.scissor.width - 1), -1));
+    y1 = static_cast<int>(std::max<int64_t>(std::min<int64_t>(y1, int64_t(st_.scissor.y) + st_.scissor.height - 1), -1));
   }
   if (x0 > x1 || y0 > y1) return;
   if (mask & GL_COLOR_BUFFER_BIT) {

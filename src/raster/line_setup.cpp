@@ -236,10 +236,14 @@ bool setupLine(const SetupVertex& v0, const SetupVertex& v1, const LineState& st
   const float dy = v0.y - v1.y;
   const float lengthSquared = dx * dx + dy * dy;
   if (lengthSquared == 0) return false;
+  // Non-finite endpoints (NaN/Inf positions that pass the clip test) draw
+  // nothing, as in the reference; this also keeps the snapping below defined.
+  if (!std::isfinite(v0.x) || !std::isfinite(v0.y) || !std::isfinite(v1.x) || !std::isfinite(v1.y)) return false;
 
   // GL clamps to the implementation range [1, 255]; the width is then a whole number
   // of pixels.
-  const float width = std::clamp(state.width, 1.0f, 255.0f);
+  // A NaN width (glLineWidth accepts it) draws 1 pixel wide, as the reference does.
+  const float width = std::isnan(state.width) ? 1.0f : std::clamp(state.width, 1.0f, 255.0f);
   const int halfWidth = roundHalfAway(width) * kSubpixelOne / 2;
 
   const bool xMajor = std::fabs(dx) >= std::fabs(dy);

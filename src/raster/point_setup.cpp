@@ -1,6 +1,7 @@
 #include "raster/point_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fgl::raster {
 namespace {
@@ -19,7 +20,10 @@ int snapToSubpixel(float a) { return roundHalfAway(static_cast<float>(kSubpixelO
 }  // namespace
 
 bool setupPoint(const SetupVertex& v, const PointState& state, RasterPrim& out) {
-  const float size = state.size > kMaxPointSize ? kMaxPointSize : state.size;
+  // Non-finite positions draw nothing (as in the reference) and would overflow the snapping.
+  if (!std::isfinite(v.x) || !std::isfinite(v.y)) return false;
+  // A NaN size (glPointSize accepts it) draws 1 pixel, as the reference does.
+  const float size = std::isnan(state.size) ? 1.0f : state.size > kMaxPointSize ? kMaxPointSize : state.size;
 
   // Legacy points snap the position itself (no half-pixel offset). The y snap is
   // biased by one subpixel so a position exactly on a pixel row boundary belongs to
