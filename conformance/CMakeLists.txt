@@ -70,7 +70,7 @@ set(CONF_REGISTRY_DECLS "")
 set(CONF_REGISTRY_ENTRIES "")
 foreach(src IN LISTS CONF_SCENE_SOURCES)
   get_filename_component(group ${src} NAME_WE)
-  if(group STREQUAL "common")
+  if(group STREQUAL "common" OR group STREQUAL "spec_eq")  # helpers, not scene groups
     continue()
   endif()
   string(APPEND CONF_REGISTRY_DECLS "extern const conf_scene conf_scenes_${group}[];\n")
@@ -126,9 +126,17 @@ endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixedgl_side.txt "${CONF_SIDE}\n")
 
 # ---- tools (OpenImageIO, no GL) ---------------------------------------------------------
-add_executable(conf_check tools/check.cpp)
-target_link_libraries(conf_check PRIVATE conf_oiio)
+# conf_check does not load OpenImageIO (see tools/check.cpp): it compares the raw frames and
+# writes its heat maps with the suite's PNG writer; conf_report (one process per run) reads every
+# PNG back with OIIO and cross-checks OIIO::ImageBufAlgo::compare against conf_check's counts.
+add_executable(conf_check tools/check.cpp runner/png_write.c)
+target_include_directories(conf_check PRIVATE runner)
+if(ZLIB_FOUND)
+  target_compile_definitions(conf_check PRIVATE CONF_HAVE_ZLIB=1)
+  target_link_libraries(conf_check PRIVATE ZLIB::ZLIB)
+endif()
 add_executable(conf_report tools/report.cpp)
+target_link_libraries(conf_report PRIVATE conf_oiio)
 
 add_dependencies(conf_check conf_runner_osmesa)
 if(TARGET conf_runner_fixedgl)
@@ -167,6 +175,44 @@ set(CONF_REPORT_ARGS --list ${CONF_LIST_FILE} --work ${CONF_WORK_DIR} --out ${CO
     --side ${CONF_SIDE})
 add_test(NAME conformance.report COMMAND conf_report ${CONF_REPORT_ARGS})
 set_tests_properties(conformance.report PROPERTIES LABELS conformance FIXTURES_CLEANUP conf_suite)
+
+# Tests for the tests (need the real fixedgl side): a wrong spec-equation value must FAIL the
+# "Mesa deviates" check, and so must a control probe whose expected value is wrong.
+if(CONF_SIDE STREQUAL "fixedgl")
+  set(CONF_SPEC_ST_ARGS --ref $<TARGET_FILE:conf_runner_osmesa> --fgl ${CONF_FGL_RUNNER} --reps 1 --softpipe 0)
+  add_test(NAME conformance.selftest.spec_expected_plus1
+           COMMAND conf_check --scene dev_light_at_vertex ${CONF_SPEC_ST_ARGS} --spec-perturb 1
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/selftest-spec/plus1)
+  add_test(NAME conformance.selftest.spec_expected_minus1
+           COMMAND conf_check --scene dev_pow00 ${CONF_SPEC_ST_ARGS} --spec-perturb -1
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/selftest-spec/minus1)
+  add_test(NAME conformance.selftest.spec_unperturbed
+           COMMAND conf_check --scene dev_light_at_vertex ${CONF_SPEC_ST_ARGS}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/selftest-spec/none)
+  set_tests_properties(conformance.selftest.spec_expected_plus1 conformance.selftest.spec_expected_minus1 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "FAIL .*spec mode differs from the spec equations"
+                       LABELS "conformance;harness-selftest")
+  set_tests_properties(conformance.selftest.spec_unperturbed PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bit-exact .*spec mode: 8/8 probes"
+                       LABELS "conformance;harness-selftest")
+endif()
+
+# Negative controls for the OIIO cross-check in conf_report (falsified counts, a PNG that no
+# longer matches its raw frame): conf_report must refuse both.
+if(NOT CONF_SIDE STREQUAL "none")
+  set(_oiio_env "")
+  if(CONF_SIDE STREQUAL "selftest")
+    set(_oiio_env -DFGL_ENV=GALLIUM_DRIVER=llvmpipe)
+  endif()
+  foreach(mode counts raw)
+    add_test(NAME conformance.selftest.oiio_${mode}
+             COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:conf_check> -DREPORT=$<TARGET_FILE:conf_report>
+                     -DREF=$<TARGET_FILE:conf_runner_osmesa> -DFGL=${CONF_FGL_RUNNER} ${_oiio_env}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/selftest-oiio/${mode} -DMODE=${mode}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/selftest_oiio.cmake)
+    set_tests_properties(conformance.selftest.oiio_${mode} PROPERTIES LABELS "conformance;harness-selftest")
+  endforeach()
+endif()
 
 add_custom_target(conformance-report COMMAND conf_report ${CONF_REPORT_ARGS} USES_TERMINAL
                   COMMENT "conformance: writing ${CONFORMANCE_REPORT_DIR}")

@@ -74,6 +74,7 @@ report_dir=$(sed -n 's/^CONFORMANCE_REPORT_DIR:PATH=//p' "$build/CMakeCache.txt"
 echo
 if [ -f "$summary" ]; then
   sed -n 's/^summary=/conformance: /p' "$summary"
+  sed -n 's/^deviation_summary=/conformance: /p' "$summary"
   say "report: $(dirname "$summary")/index.html  (and REPORT.md)"
 else
   say "no report was written (see $log)"

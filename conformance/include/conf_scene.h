@@ -32,6 +32,15 @@
  *    GL_COLOR_CLEAR_VALUE after the frame, so scenes just call glClearColor.
  *  - mesa_note: optional; where Mesa is known to deviate from the GL spec on
  *    this scene, say how (shown in the report as "Mesa deviates").
+ *  - spec_probes: optional ("Mesa deviates" check). Fills `out` with up to `max`
+ *    probe pixels and returns how many: for each, the colour the GL spec's
+ *    equations give (computed in double, see spec_eq.h), and whether Mesa is
+ *    expected to deviate there (deviates = 1) or to agree (a control probe, which
+ *    also checks the equations against the reference). conf_check then renders the
+ *    scene a second time with FIXEDGL_MODE=spec (and, for information, =exact) and
+ *    requires fixedgl's spec mode to equal the spec equations at every probe,
+ *    Mesa to equal them at every control probe and to differ at every deviating
+ *    one. A scene with spec_probes needs a mesa_note.
  */
 #ifndef CONF_SCENE_H
 #define CONF_SCENE_H
@@ -45,6 +54,17 @@ typedef struct conf_tolerance {
     int pixels; /* max number of pixels whose difference exceeds delta */
 } conf_tolerance;
 
+/* One probe pixel of a "Mesa deviates" check. */
+typedef struct conf_probe {
+    int frame;
+    int x, y;          /* window coordinates, origin at the bottom left (GL convention) */
+    double rgba[4];    /* the spec equations' colour, before clamping to [0,1] */
+    int deviates;      /* 1: Mesa is known to give something else here; 0: control probe */
+    const char *what;  /* short label for the report (a string literal) */
+} conf_probe;
+
+typedef int (*conf_spec_fn)(int width, int height, conf_probe *out, int max);
+
 typedef struct conf_scene {
     const char *name;
     int width, height;
@@ -56,6 +76,7 @@ typedef struct conf_scene {
     conf_tolerance depth_tol;
     const char *depth_tol_reason;
     const char *mesa_note;
+    conf_spec_fn spec_probes;
 } conf_scene;
 
 #define CONF_END { 0 }

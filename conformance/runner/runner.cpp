@@ -121,6 +121,31 @@ int check_registry() {
         if ((s->tol.delta || s->tol.pixels) && !(s->tol_reason && *s->tol_reason)) {
             std::fprintf(stderr, "scene '%s': tolerance %d/%d without .tol_reason\n", s->name, s->tol.delta, s->tol.pixels); ++bad;
         }
+        if (s->spec_probes && !(s->mesa_note && *s->mesa_note)) {
+            std::fprintf(stderr, "scene '%s': spec_probes without .mesa_note\n", s->name); ++bad;
+        }
+        if (s->spec_probes) {
+            std::vector<conf_probe> p(256);
+            int n = s->spec_probes(s->width, s->height, p.data(), (int)p.size());
+            if (n <= 0 || n > (int)p.size()) { std::fprintf(stderr, "scene '%s': spec_probes returned %d\n", s->name, n); ++bad; }
+            for (int i = 0; i < n && i < (int)p.size(); ++i)
+                if (p[(size_t)i].frame < 0 || p[(size_t)i].frame >= frames_of(s) || p[(size_t)i].x < 0 || p[(size_t)i].x >= s->width ||
+                    p[(size_t)i].y < 0 || p[(size_t)i].y >= s->height) {
+                    std::fprintf(stderr, "scene '%s': probe %d outside the frames/buffer\n", s->name, i); ++bad;
+                }
+            // The spec leaves the direction of exact .5 ties open, and the reference's float
+            // products land on either side of them: a probe must stay clear of ties.
+            for (int i = 0; i < n && i < (int)p.size(); ++i)
+                for (int c = 0; c < 4; ++c) {
+                    double v = std::min(1.0, std::max(0.0, p[(size_t)i].rgba[c])) * 255.0;
+                    double fr = v - std::floor(v);
+                    if (std::fabs(fr - 0.5) < 0.02) {
+                        std::fprintf(stderr, "scene '%s': probe %d ('%s') channel %d = %.5f/255 is within 0.02 of a rounding tie\n",
+                                     s->name, i, p[(size_t)i].what ? p[(size_t)i].what : "", c, v);
+                        ++bad;
+                    }
+                }
+        }
         if ((s->depth_tol.delta || s->depth_tol.pixels) && !(s->depth_tol_reason && *s->depth_tol_reason)) {
             std::fprintf(stderr, "scene '%s': depth tolerance %d/%d without .depth_tol_reason\n", s->name,
                          s->depth_tol.delta, s->depth_tol.pixels); ++bad;
@@ -378,6 +403,21 @@ int run_scene(const conf_scene *sc, const std::string &mode, const std::string &
     if (!mkdirs(out)) return fail(2, "cannot create %s", out.c_str());
     for (int f = 0; f < nframes; ++f)
         if (!write_frame(out, f, frames[(size_t)f], w, h)) return fail(2, "cannot write frame files in %s", out.c_str());
+    int nprobes = 0;
+    if (sc->spec_probes) {  // the spec equations' values at the probe pixels (see conf_scene.h)
+        std::vector<conf_probe> p(256);
+        nprobes = std::clamp(sc->spec_probes(w, h, p.data(), (int)p.size()), 0, (int)p.size());
+        std::string pp = out + "/probes.txt";
+        FILE *pf = std::fopen(pp.c_str(), "w");
+        if (!pf) return fail(2, "cannot write %s", pp.c_str());
+        std::fprintf(pf, "# frame\tx\ty (GL window coordinates)\tr\tg\tb\ta (spec equations, unclamped)\tdeviates\twhat\n");
+        for (int i = 0; i < nprobes; ++i) {
+            const conf_probe &q = p[(size_t)i];
+            std::fprintf(pf, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%d\t%s\n", q.frame, q.x, q.y, q.rgba[0], q.rgba[1],
+                         q.rgba[2], q.rgba[3], q.deviates ? 1 : 0, clean(q.what).c_str());
+        }
+        if (std::fclose(pf) != 0) return fail(2, "cannot write %s", pp.c_str());
+    }
     std::vector<double> per_frame;
     for (const Frame &fr : frames) per_frame.push_back(median(fr.ms));
     std::string mp = out + "/meta.txt";
@@ -391,7 +431,9 @@ int run_scene(const conf_scene *sc, const std::string &mode, const std::string &
                  clean(sc->tol_reason).c_str());
     std::fprintf(m, "depth_tol_delta=%d\ndepth_tol_pixels=%d\ndepth_tol_reason=%s\n", sc->depth_tol.delta,
                  sc->depth_tol.pixels, clean(sc->depth_tol_reason).c_str());
-    std::fprintf(m, "mesa_note=%s\n", clean(sc->mesa_note).c_str());
+    std::fprintf(m, "mesa_note=%s\nspec_probes=%d\n", clean(sc->mesa_note).c_str(), nprobes);
+    const char *fmode = std::getenv("FIXEDGL_MODE");
+    std::fprintf(m, "fixedgl_mode=%s\n", fmode ? clean(fmode).c_str() : "");
     std::fprintf(m, "gl_renderer=%s\ngl_version=%s\ngl_vendor=%s\n", clean(renderer.c_str()).c_str(),
                  clean(version.c_str()).c_str(), clean(vendor.c_str()).c_str());
     std::fprintf(m, "subpixel_bits=%d\ndepth_bits=%d\nstencil_bits=%d\ny_up=%d\n", subpixel, depth_bits,

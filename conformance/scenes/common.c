@@ -56,6 +56,36 @@ void conf_begin(int width, int height)
     glFrontFace(GL_CCW);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
+    /* rasterisation and per-fragment state (defaults), clip planes, client arrays */
+    glPointSize(1.0f);
+    glLineWidth(1.0f);
+    glDisable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0xFFFF);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glDisable(GL_POLYGON_OFFSET_POINT);
+    glPolygonOffset(0.0f, 0.0f);
+    for (int i = 0; i < 8; ++i) glDisable((GLenum)(GL_CLIP_PLANE0 + i));
+    glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glDisable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_ALWAYS, 0.0f);
+    glDisable(GL_SCISSOR_TEST);
+    glScissor(0, 0, width, height);
+    glDisable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFFFFFFFFu);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilMask(0xFFFFFFFFu);
+    glClearStencil(0);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_DITHER);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisableClientState(GL_EDGE_FLAG_ARRAY);
+    glEdgeFlag(GL_TRUE);
+
     glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
     glNormal3f(0.0f, 0.0f, 1.0f);
 }

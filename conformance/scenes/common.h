@@ -8,7 +8,9 @@
 
 /* Start of every frame: restore the GL defaults of every state group the suite
  * uses (lighting, lights 0..7, material, colour material, light model, shading,
- * depth, culling, normalisation, matrices, current colour/normal), set the
+ * depth, culling, normalisation, matrices, current colour/normal, point size, line
+ * width and stipple, polygon offset, clip planes, blending, alpha test, scissor,
+ * stencil, colour mask, dither, client arrays, edge flag), set the
  * viewport to the whole buffer. Scenes then set only what they need, and a frame
  * never depends on the previous one (the runner checks this by repeating). */
 void conf_begin(int width, int height);

@@ -4,19 +4,22 @@
 //     the fixedgl runner (if there is one) and, as a non-gating second opinion, the
 //     reference runner again with GALLIUM_DRIVER=softpipe; each in its own process, so
 //     no GL library is ever loaded into this process (it links OpenImageIO only);
-//  2. reads the PNGs back with OpenImageIO (oiio:UnassociatedAlpha=1) and checks them
-//     against the raw bytes the runner wrote (PNG round trip must be lossless);
-//  3. compares fixedgl against OSMesa per frame: OIIO::ImageBufAlgo::compare plus its
-//     own counts (max channel delta, pixels differing at all, pixels over the scene's
-//     tolerance, coverage mismatches, PSNR) and the same for the 24-bit depth values;
-//     writes amplified difference heat maps;
+//  2. reads the raw frames the runners wrote (f<N>.rgba, f<N>.z24; the PNGs beside them are
+//     read back with OpenImageIO by conf_report, see below);
+//  3. compares fixedgl against OSMesa per frame: max channel delta, pixels differing at
+//     all, pixels over the scene's tolerance, coverage mismatches, PSNR, and the same for
+//     the 24-bit depth values; writes amplified difference heat maps;
 //  4. writes <work>/<scene>/result.txt and prints one progress line.
+//
+// OpenImageIO is not loaded here: linking it pulls in ~260 shared libraries, whose dynamic
+// linking alone costs ~0.35 s of CPU per process, i.e. about a third of the whole suite.
+// conf_report (one process per run) reads every PNG back with OIIO (oiio:UnassociatedAlpha=1),
+// checks it against the raw bytes and runs OIIO::ImageBufAlgo::compare on every frame; a
+// disagreement with the counts written here turns the scene into a FAIL there.
 //
 // Exit: 0 bit-exact or within tolerance; 1 FAIL; 77 SKIP (no fixedgl runner); 2 ERROR
 // (harness/reference problem: the reference refused, crashed, or disagrees with itself).
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -34,11 +37,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "kv.hpp"
+#include "png_write.h"
 
 extern char **environ;
 
@@ -50,11 +55,12 @@ namespace {
 struct Options {
     std::string scene, work, ref, fgl;
     bool softpipe = true;
-    int reps = 5, sp_reps = 2;
+    int reps = 5, sp_reps = 1;
     int timeout_s = 120;
     bool tol_override = false, dtol_override = false;
     int tol_d = 0, tol_p = 0, dtol_d = 0, dtol_p = 0;
     std::string perturb;
+    int spec_perturb = 0;  // harness self-test: added to the expected red of every spec probe
     std::vector<std::string> fgl_env;  // KEY=VALUE for the fixedgl runner only
     std::string fgl_label = "fixedgl";
 };
@@ -150,7 +156,6 @@ struct Image {
     int w = 0, h = 0;
     std::vector<unsigned char> rgba;  // top row first
     std::vector<uint32_t> depth;      // top row first
-    OIIO::ImageBuf buf;
     std::string error;
 };
 
@@ -164,27 +169,6 @@ bool read_file(const std::string &path, std::vector<unsigned char> &out) {
 Image load_frame(const std::string &dir, int f) {
     Image im;
     std::string base = dir + "/f" + std::to_string(f);
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    im.buf = OIIO::ImageBuf(base + ".png", 0, 0, nullptr, &config);
-    if (!im.buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
-        im.error = "cannot read " + base + ".png: " + im.buf.geterror();
-        return im;
-    }
-    const OIIO::ImageSpec &sp = im.buf.spec();
-    if (sp.nchannels != 4) {
-        im.error = base + ".png: expected 4 channels";
-        return im;
-    }
-    im.w = sp.width;
-    im.h = sp.height;
-    im.rgba.assign((size_t)im.w * im.h * 4, 0);
-    im.buf.get_pixels(OIIO::ROI(0, im.w, 0, im.h, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, im.rgba.data());
-    std::vector<unsigned char> raw;
-    if (!read_file(base + ".rgba", raw) || raw != im.rgba) {
-        im.error = base + ".png does not round-trip through OIIO (premultiplied alpha?) against " + base + ".rgba";
-        return im;
-    }
     std::vector<unsigned char> z;
     if (!read_file(base + ".z24", z) || z.size() < 16 || std::memcmp(z.data(), "CONFZ24", 8) != 0) {
         im.error = "cannot read " + base + ".z24";
@@ -193,8 +177,18 @@ Image load_frame(const std::string &dir, int f) {
     auto u32 = [&](size_t o) {
         return (uint32_t)z[o] | (uint32_t)z[o + 1] << 8 | (uint32_t)z[o + 2] << 16 | (uint32_t)z[o + 3] << 24;
     };
-    if ((int)u32(8) != im.w || (int)u32(12) != im.h || z.size() != 16 + (size_t)im.w * im.h * 4) {
+    im.w = (int)u32(8);
+    im.h = (int)u32(12);
+    if (im.w <= 0 || im.h <= 0 || z.size() != 16 + (size_t)im.w * im.h * 4) {
         im.error = base + ".z24: size mismatch";
+        return im;
+    }
+    if (!read_file(base + ".rgba", im.rgba) || im.rgba.size() != (size_t)im.w * im.h * 4) {
+        im.error = "cannot read " + base + ".rgba (or its size is not " + std::to_string(im.w) + "x" + std::to_string(im.h) + "x4)";
+        return im;
+    }
+    if (!fs::exists(base + ".png")) {
+        im.error = base + ".png is missing";
         return im;
     }
     im.depth.resize((size_t)im.w * im.h);
@@ -208,10 +202,6 @@ struct Stats {
     double mse = 0.0, psnr = INFINITY;
     long long dmax = 0, ddiff = 0, dover = 0;
     double dpsnr = INFINITY;
-    // OIIO cross-check
-    double oiio_max = 0, oiio_psnr = 0, oiio_mean = 0, oiio_rms = 0;
-    long long oiio_fail = 0;
-    bool oiio_agrees = true;
     bool size_ok = true;
     int worst_x = -1, worst_y = -1;        // first pixel with the max delta (top row = 0)
     unsigned worst_a[4] = {0, 0, 0, 0}, worst_b[4] = {0, 0, 0, 0};
@@ -296,23 +286,11 @@ Stats compare(const Image &a, const Image &b, const unsigned clear[4], int tol, 
     dsq /= (double)n;
     s.dpsnr = dsq > 0 ? 10.0 * std::log10(1.0 / dsq) : INFINITY;
 
-    // OIIO's own comparison as a cross-check of the counts above.
-    float thr = ((float)tol + 0.5f) / 255.0f;
-    OIIO::ImageBufAlgo::CompareResults cr = OIIO::ImageBufAlgo::compare(a.buf, b.buf, thr, thr);
-    s.oiio_max = cr.maxerror * 255.0;
-    s.oiio_psnr = cr.PSNR;
-    s.oiio_mean = cr.meanerror * 255.0;
-    s.oiio_rms = cr.rms_error * 255.0;
-    s.oiio_fail = (long long)cr.nfail;
-    // (cr.error is not a harness error: OIIO 2.4 sets it whenever some value failed.)
-    s.oiio_agrees = (long long)std::lround(s.oiio_max) == s.max_delta && s.oiio_fail == s.over;
     return s;
 }
 
 bool write_rgb_png(const std::string &path, int w, int h, const std::vector<unsigned char> &rgb) {
-    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    OIIO::ImageBuf ib(spec, const_cast<unsigned char *>(rgb.data()));
-    return ib.write(path);
+    return conf_png_write(path.c_str(), w, h, 3, rgb.data(), (size_t)w * 3) == 0;
 }
 
 // The report shows images without alpha (what a window would show); the comparison
@@ -343,12 +321,6 @@ void put_stats(KV &kv, const std::string &pre, const Stats &s) {
     kv.set(pre + "depth_diff_pixels", s.ddiff);
     kv.set(pre + "depth_over_pixels", s.dover);
     kv.set(pre + "depth_psnr", fmt_psnr(s.dpsnr));
-    kv.setf(pre + "oiio_maxerror", s.oiio_max, "%.3f");
-    kv.setf(pre + "oiio_meanerror", s.oiio_mean, "%.6f");
-    kv.setf(pre + "oiio_rms", s.oiio_rms, "%.6f");
-    kv.set(pre + "oiio_psnr", fmt_psnr(s.oiio_psnr));
-    kv.set(pre + "oiio_nfail", s.oiio_fail);
-    kv.set(pre + "oiio_agrees", s.oiio_agrees ? 1 : 0);
     if (s.worst_x >= 0) {
         char b[128];
         std::snprintf(b, sizeof b, "(%d,%d) candidate %u,%u,%u,%u reference %u,%u,%u,%u", s.worst_x, s.worst_y, s.worst_a[0],
@@ -375,12 +347,6 @@ struct Accum {
         t.dmax = std::max(t.dmax, s.dmax);
         t.ddiff += s.ddiff; t.dover += s.dover;
         t.dpsnr = any ? std::min(t.dpsnr, s.dpsnr) : s.dpsnr;
-        t.oiio_max = std::max(t.oiio_max, s.oiio_max);
-        t.oiio_psnr = any ? std::min(t.oiio_psnr, s.oiio_psnr) : s.oiio_psnr;
-        t.oiio_mean = std::max(t.oiio_mean, s.oiio_mean);
-        t.oiio_rms = std::max(t.oiio_rms, s.oiio_rms);
-        t.oiio_fail += s.oiio_fail;
-        t.oiio_agrees = t.oiio_agrees && s.oiio_agrees;
         any = true;
     }
 };
@@ -391,7 +357,7 @@ int usage() {
     std::fprintf(stderr,
                  "usage: conf_check --scene NAME --work DIR --ref RUNNER [--fgl RUNNER] [--softpipe 0|1]\n"
                  "                  [--reps N] [--sp-reps N] [--timeout S]\n"
-                 "  harness self-tests only: [--tol D/P] [--depth-tol D/P] [--perturb SPEC]\n"
+                 "  harness self-tests only: [--tol D/P] [--depth-tol D/P] [--perturb SPEC] [--spec-perturb D]\n"
                  "                           [--fgl-env KEY=VALUE]... [--fgl-label TEXT]\n");
     return 2;
 }
@@ -414,6 +380,7 @@ int main(int argc, char **argv) {
         else if (a == "--tol") o.tol_override = parse_pair(next(), o.tol_d, o.tol_p);
         else if (a == "--depth-tol") o.dtol_override = parse_pair(next(), o.dtol_d, o.dtol_p);
         else if (a == "--perturb") o.perturb = next();
+        else if (a == "--spec-perturb") o.spec_perturb = std::atoi(next().c_str());
         else if (a == "--fgl-env") o.fgl_env.push_back(next());
         else if (a == "--fgl-label") o.fgl_label = next();
         else return usage();
@@ -428,7 +395,7 @@ int main(int argc, char **argv) {
     fs::create_directories(sdir, ec);
     for (auto &e : fs::directory_iterator(sdir, ec)) {
         std::string n = e.path().filename().string();
-        if (n.rfind("heat_", 0) == 0 || n.rfind("zheat_", 0) == 0 || n.rfind("spheat_", 0) == 0 || n == "result.txt")
+        if (n == "probes.txt" || n.rfind("heat_", 0) == 0 || n.rfind("zheat_", 0) == 0 || n.rfind("spheat_", 0) == 0 || n == "result.txt")
             fs::remove(e.path(), ec);
     }
 
@@ -448,7 +415,10 @@ int main(int argc, char **argv) {
     };
     char namebuf[64];
     std::snprintf(namebuf, sizeof namebuf, "%-28s", o.scene.c_str());
-    const std::string tag = std::string("[conf] ") + namebuf;
+    // negative controls (perturbed images, tolerances or expected values) are tagged apart, so
+    // run.sh's progress lines (which show "[conf] ..." only) do not mix them with the scenes
+    const bool negative_control = !o.perturb.empty() || o.spec_perturb != 0 || o.tol_override || o.dtol_override;
+    const std::string tag = std::string(negative_control ? "[conf-selftest] " : "[conf] ") + namebuf;
 
     // ---- 1. run the sides -------------------------------------------------------------
     RunResult ref = spawn(o.ref, {"--scene", o.scene, "--mode", "reference", "--out", sdir + "/osmesa", "--reps",
@@ -477,7 +447,8 @@ int main(int argc, char **argv) {
     if (o.softpipe) {
         sp = spawn(o.ref, {"--scene", o.scene, "--mode", "softpipe", "--out", sdir + "/softpipe", "--reps",
                            std::to_string(std::max(1, o.sp_reps))},
-                   {"GALLIUM_DRIVER=softpipe"}, {"CONF_PERTURB"}, sdir + "/softpipe", o.timeout_s);
+                   // the second opinion is timed once (no 40 ms minimum): it never gates, and softpipe is slow
+                   {"GALLIUM_DRIVER=softpipe", "CONF_MIN_TIME_MS=0"}, {"CONF_PERTURB"}, sdir + "/softpipe", o.timeout_s);
         for (auto &[k, v] : sp.meta.m) res.set("sp." + k, v);
         res.set("sp.run", sp.ok() ? "ok" : sp.describe());
     }
@@ -577,7 +548,6 @@ int main(int argc, char **argv) {
         if (s.ddiff) write_rgb_png(sdir + "/zheat_" + fs_ + ".png", fgl_img[f].w, fgl_img[f].h, zheat);
         res.set(fs_ + ".cmp.pass", (s.over <= tol_p && s.dover <= dtol_p) ? 1 : 0);
         if (s.over > tol_p || s.dover > dtol_p) frames_pass = false;
-        if (!s.oiio_agrees) problems.push_back("OIIO compare disagrees with own counts in frame " + std::to_string(f));
         std::string fe = fgl.meta.get(fs_ + ".gl_error", "0x0000");
         if (fe != ref.meta.get(fs_ + ".gl_error", "0x0000"))
             problems.push_back(o.fgl_label + " raised GL error " + fe + " in frame " + std::to_string(f));
@@ -598,6 +568,141 @@ int main(int argc, char **argv) {
     const double ref_min = ref.meta.num("ms_min"), fgl_min = fgl.meta.num("ms_min");
     if (ref_min > 0) res.setf("time_ratio_min", fgl_min / ref_min, "%.4f");
 
+
+    // ---- 4. "Mesa deviates" check: fixedgl's spec mode against the spec equations ---------
+    // Scenes with spec probes (conf_scene.spec_probes): the reference runner wrote the spec
+    // equations' colours at the probe pixels (probes.txt). fixedgl is run again with
+    // FIXEDGL_MODE=spec (gating) and FIXEDGL_MODE=exact (shown only).
+    std::string spec_line;
+    const int nprobes = (int)ref.meta.integer("spec_probes", 0);
+    if (nprobes > 0 && o.fgl_label == "selftest") {
+        res.set("spec.status", "n/a");
+        res.set("spec.reason", "the self-test 'fixedgl' side is the system OSMesa, which has no spec mode");
+    } else if (nprobes > 0) {
+        struct Probe {
+            int frame = 0, x = 0, y = 0, deviates = 0;
+            double f[4] = {0, 0, 0, 0};
+            std::string what;
+        };
+        std::vector<Probe> probes;
+        {
+            std::ifstream pin(ref.dir + "/probes.txt");
+            for (std::string l; std::getline(pin, l);) {
+                if (l.empty() || l[0] == '#') continue;
+                Probe q;
+                std::vector<std::string> f;
+                std::stringstream ss(l);
+                for (std::string x; std::getline(ss, x, '\t');) f.push_back(x);
+                if (f.size() < 9) continue;
+                q.frame = std::atoi(f[0].c_str()); q.x = std::atoi(f[1].c_str()); q.y = std::atoi(f[2].c_str());
+                for (int c = 0; c < 4; ++c) q.f[c] = std::strtod(f[3 + c].c_str(), nullptr);
+                q.deviates = std::atoi(f[7].c_str());
+                q.what = f[8];
+                probes.push_back(q);
+            }
+        }
+        auto run_mode = [&](const std::string &mode) {
+            std::vector<std::string> env = o.fgl_env;
+            env.push_back("FIXEDGL_MODE=" + mode);
+            env.push_back("CONF_MIN_TIME_MS=0");
+            return spawn(o.fgl, {"--scene", o.scene, "--mode", "fixedgl", "--out", sdir + "/fixedgl_" + mode, "--reps", "1"},
+                         env, {}, sdir + "/fixedgl_" + mode, o.timeout_s);
+        };
+        RunResult rs = run_mode("spec"), rx = run_mode("exact");
+        std::vector<Image> spec_img, exact_img;
+        std::string spec_err;
+        if (!rs.ok()) spec_err = "spec-mode runner " + rs.describe() + ": " + last_lines(rs.log, 3);
+        else if (rs.meta.get("fixedgl_mode") != "spec") spec_err = "spec-mode runner did not see FIXEDGL_MODE=spec";
+        for (int f = 0; f < nframes && spec_err.empty(); ++f) {
+            spec_img.push_back(load_frame(rs.dir, f));
+            if (!spec_img.back().error.empty()) spec_err = spec_img.back().error;
+            else write_view(spec_img.back(), rs.dir + "/view_f" + std::to_string(f) + ".png");
+        }
+        for (int f = 0; f < nframes && rx.ok(); ++f) {
+            exact_img.push_back(load_frame(rx.dir, f));
+            if (!exact_img.back().error.empty()) { exact_img.clear(); break; }
+            write_view(exact_img.back(), rx.dir + "/view_f" + std::to_string(f) + ".png");
+        }
+        auto px = [](const std::vector<Image> &v, const Probe &q) -> std::array<int, 4> {
+            std::array<int, 4> r{-1, -1, -1, -1};
+            if (q.frame >= (int)v.size()) return r;
+            const Image &im = v[(size_t)q.frame];
+            if (q.x < 0 || q.y < 0 || q.x >= im.w || q.y >= im.h) return r;
+            const size_t i = ((size_t)(im.h - 1 - q.y) * im.w + q.x) * 4;  // images are stored top row first
+            for (int c = 0; c < 4; ++c) r[c] = im.rgba[i + c];
+            return r;
+        };
+        auto str4 = [](const std::array<int, 4> &a) {
+            if (a[0] < 0) return std::string("-");
+            return std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]) + "," + std::to_string(a[3]);
+        };
+        int n_spec_ok = 0, n_dev = 0, n_dev_seen = 0, n_ctrl_bad = 0, n_exact_ok = 0;
+        std::vector<std::string> spec_problems;
+        for (size_t i = 0; i < probes.size(); ++i) {
+            const Probe &q = probes[i];
+            std::array<int, 4> want{};
+            for (int c = 0; c < 4; ++c) {
+                double v = std::min(1.0, std::max(0.0, q.f[c]));
+                want[c] = (int)std::nearbyint(v * 255.0);  // RNE to 8 bits, in double
+            }
+            want[0] = std::clamp(want[0] + o.spec_perturb, 0, 255);
+            const std::array<int, 4> mv = px(ref_img, q), dv = px(fgl_img, q), sv = px(spec_img, q), xv = px(exact_img, q);
+            const bool spec_ok = spec_err.empty() && sv == want;
+            const bool mesa_eq = mv == want;
+            std::string verdict;
+            if (spec_ok) ++n_spec_ok;
+            if (xv == want) ++n_exact_ok;
+            if (q.deviates) {
+                ++n_dev;
+                if (!mesa_eq) ++n_dev_seen;
+            } else if (!mesa_eq) {
+                ++n_ctrl_bad;
+            }
+            if (!spec_ok) verdict = "FAIL: spec mode differs from the spec equations";
+            else if (q.deviates && mesa_eq) verdict = "FAIL: Mesa was expected to deviate here but equals the spec";
+            else if (!q.deviates && !mesa_eq) verdict = "FAIL: control probe, Mesa should equal the spec equations";
+            else verdict = q.deviates ? "pass (Mesa deviates)" : "pass (control: Mesa agrees)";
+            if (verdict.rfind("FAIL", 0) == 0)
+                spec_problems.push_back(q.what + " @(" + std::to_string(q.x) + "," + std::to_string(q.y) + ") f" +
+                                        std::to_string(q.frame) + ": " + verdict.substr(6) + " [mesa " + str4(mv) +
+                                        ", spec mode " + str4(sv) + ", equations " + str4(want) + "]");
+            const std::string pre = "probe." + std::to_string(i) + ".";
+            char fb[160];
+            std::snprintf(fb, sizeof fb, "%.6f,%.6f,%.6f,%.6f", q.f[0], q.f[1], q.f[2], q.f[3]);
+            res.set(pre + "what", q.what);
+            res.set(pre + "frame", q.frame);
+            res.set(pre + "xy", std::to_string(q.x) + "," + std::to_string(q.y));
+            res.set(pre + "deviates", q.deviates);
+            res.set(pre + "equations", str4(want));
+            res.set(pre + "equations_float", fb);
+            res.set(pre + "mesa", str4(mv));
+            res.set(pre + "fixedgl", str4(dv));
+            res.set(pre + "spec", str4(sv));
+            res.set(pre + "exact", str4(xv));
+            res.set(pre + "verdict", verdict);
+        }
+        res.set("spec.probes", (long long)probes.size());
+        res.set("spec.spec_ok", n_spec_ok);
+        res.set("spec.exact_ok", n_exact_ok);
+        res.set("spec.deviating", n_dev);
+        res.set("spec.deviation_seen", n_dev_seen);
+        res.set("spec.control_bad", n_ctrl_bad);
+        res.set("spec.perturb", o.spec_perturb);
+        if (probes.empty()) spec_err = "no probes in " + ref.dir + "/probes.txt";
+        std::string spec_reason = spec_err;
+        for (const std::string &p : spec_problems) spec_reason += (spec_reason.empty() ? "" : "; ") + p;
+        const bool spec_pass = spec_reason.empty();
+        res.set("spec.status", spec_pass ? "pass" : "FAIL");
+        res.set("spec.reason", spec_reason);
+        spec_line = "spec mode: " + std::to_string(n_spec_ok) + "/" + std::to_string(probes.size()) +
+                    " probes = spec equations (Mesa deviates at " + std::to_string(n_dev_seen) + "/" +
+                    std::to_string(n_dev) + "), exact " + std::to_string(n_exact_ok) + "/" + std::to_string(probes.size());
+        if (!spec_pass) {
+            std::string short_reason = spec_reason.size() > 600 ? spec_reason.substr(0, 597) + "..." : spec_reason;
+            problems.push_back("Mesa-deviates check: " + short_reason);
+        }
+    }
+
     const Stats &t = acc.total;
     std::string status;
     if (!problems.empty() || !frames_pass) status = "FAIL";
@@ -616,13 +721,14 @@ int main(int argc, char **argv) {
             reason += (reason.empty() ? "" : "; ") + std::string(b);
         }
     }
-    char line[512];
+    char line[768];
     std::snprintf(line, sizeof line,
                   "%-9s  max %3d  diff %6lld  over %5lld (tol %d/%d)  cov %4lld  psnr %6s  depth max %lld diff %lld"
                   "   %s %.3f ms  osmesa %.3f ms  x%.2f",
                   status.c_str(), t.max_delta, t.diff, t.over, tol_d, tol_p, t.cov, fmt_psnr(t.psnr).c_str(), t.dmax,
                   t.ddiff, o.fgl_label.c_str(), fgl_ms, ref_ms, ratio);
     std::string full = tag + " " + line + "   " + sp_line;
+    if (!spec_line.empty()) full += "   " + spec_line;
     if (!reason.empty()) full += "   [" + reason + "]";
     return finish(status, reason, status == "FAIL" ? 1 : 0, full);
 }

@@ -10,9 +10,13 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 
 #include "kv.hpp"
 
@@ -52,7 +56,7 @@ std::string md(const std::string &s) {  // Markdown table cell
     return o;
 }
 
-std::string fmt(const char *f, double v) {
+std::string fmtd(const char *f, double v) {
     char b[64];
     std::snprintf(b, sizeof b, f, v);
     return b;
@@ -60,7 +64,7 @@ std::string fmt(const char *f, double v) {
 
 std::string ms(const KV &r, const std::string &k) {
     if (!r.has(k) || r.get(k).empty()) return "–";
-    return fmt("%.3f", r.num(k));
+    return fmtd("%.3f", r.num(k));
 }
 
 double median(std::vector<double> v) {
@@ -85,6 +89,89 @@ const char *status_class(const std::string &s) {
 struct Row {
     std::string label, prefix;
 };
+
+bool read_raw(const std::string &path, std::vector<unsigned char> &out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
+
+// Reads <dir>/f<N>.png with OpenImageIO (unassociated alpha) and checks it against the raw
+// bytes the runner wrote beside it. Returns "" or an error.
+std::string oiio_load(const std::string &dir, int f, OIIO::ImageBuf &buf) {
+    const std::string base = dir + "/f" + std::to_string(f);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    buf = OIIO::ImageBuf(base + ".png", 0, 0, nullptr, &config);
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) return "cannot read " + base + ".png: " + buf.geterror();
+    const OIIO::ImageSpec &sp = buf.spec();
+    if (sp.nchannels != 4) return base + ".png: expected 4 channels";
+    std::vector<unsigned char> px((size_t)sp.width * sp.height * 4), raw;
+    buf.get_pixels(OIIO::ROI(0, sp.width, 0, sp.height, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, px.data());
+    if (!read_raw(base + ".rgba", raw) || raw != px)
+        return base + ".png does not round-trip through OIIO (premultiplied alpha?) against " + base + ".rgba";
+    return "";
+}
+
+// The OpenImageIO half of the comparison, for one scene of this run: every frame's PNGs are read
+// back with OIIO, and OIIO::ImageBufAlgo::compare (threshold = the scene's tolerance + 0.5 step)
+// must agree with conf_check's own counts (max channel delta, pixels over the tolerance), for
+// fixedgl vs llvmpipe and softpipe vs llvmpipe. Results go into r under "oiio.".
+// Returns "" when everything agrees.
+std::string oiio_crosscheck(const std::string &work, const std::string &name, int frames, KV &r) {
+    const fs::path sd = fs::path(work) / name;
+    const int tol = (int)r.integer("tol_delta");
+    const float thr = ((float)tol + 0.5f) / 255.0f;
+    std::string err;
+    double worst = 0, psnr = INFINITY;
+    long long nfail = 0;
+    int compared = 0;
+    for (int f = 0; f < frames && err.empty(); ++f) {
+        OIIO::ImageBuf ref, cand, sp;
+        const std::string fs_ = "f" + std::to_string(f);
+        err = oiio_load((sd / "osmesa").string(), f, ref);
+        if (!err.empty()) break;
+        struct Side { const char *dir, *prefix; OIIO::ImageBuf *buf; };
+        for (Side side : {Side{"fixedgl", ".cmp.", &cand}, Side{"softpipe", ".sp_vs_ref.", &sp}}) {
+            if (!r.has(fs_ + side.prefix + "max_delta")) continue;  // not compared (no fixedgl / no softpipe)
+            err = oiio_load((sd / side.dir).string(), f, *side.buf);
+            if (!err.empty()) break;
+            OIIO::ImageBufAlgo::CompareResults cr = OIIO::ImageBufAlgo::compare(*side.buf, ref, thr, thr);
+            // (cr.error is not a harness error: OIIO 2.4 sets it whenever some value failed.)
+            const long long own_max = r.integer(fs_ + side.prefix + "max_delta");
+            const long long own_over = r.integer(fs_ + side.prefix + "over_pixels");
+            const long long omax = std::lround(cr.maxerror * 255.0);
+            r.set(fs_ + side.prefix + "oiio_maxerror", fmtd("%.3f", cr.maxerror * 255.0));
+            r.set(fs_ + side.prefix + "oiio_nfail", (long long)cr.nfail);
+            r.set(fs_ + side.prefix + "oiio_psnr", std::isinf(cr.PSNR) ? std::string("inf") : fmtd("%.2f", cr.PSNR));
+            if (omax != own_max || (long long)cr.nfail != own_over) {
+                char b[256];
+                std::snprintf(b, sizeof b, "OIIO compare disagrees with conf_check in frame %d (%s): OIIO max %lld fails %lld, "
+                              "conf_check max %lld over %lld", f, side.dir, omax, (long long)cr.nfail, own_max, own_over);
+                err = b;
+                break;
+            }
+            if (side.buf == &cand) {
+                worst = std::max(worst, cr.maxerror * 255.0);
+                nfail += (long long)cr.nfail;
+                psnr = std::min(psnr, (double)cr.PSNR);
+            }
+            ++compared;
+        }
+    }
+    r.set("oiio.status", err.empty() ? "agrees" : "DISAGREES");
+    r.set("oiio.compared", compared);
+    r.set("oiio.maxerror", fmtd("%.3f", worst));
+    r.set("oiio.nfail", nfail);
+    r.set("oiio.psnr", std::isinf(psnr) ? std::string("inf") : fmtd("%.2f", psnr));
+    r.set("oiio.error", err);
+    KV o;
+    for (auto &[k, v] : r.m)
+        if (k.rfind("oiio.", 0) == 0 || k.find(".oiio_") != std::string::npos) o.m[k] = v;
+    o.save((sd / "oiio.txt").string());
+    return err;
+}
 
 }  // namespace
 
@@ -137,6 +224,21 @@ int main(int argc, char **argv) {
         scenes.push_back(std::move(s));
     }
 
+    // ---- the OpenImageIO cross-check (PNG read-back + ImageBufAlgo::compare) ------------
+    int n_oiio = 0, n_oiio_bad = 0;
+    for (Scene &s : scenes) {
+        if (s.stale || !s.r.loaded || (s.status != "bit-exact" && s.status != "within" && s.status != "FAIL")) continue;
+        if (!s.r.has("f0.cmp.max_delta")) continue;  // the fixedgl side did not produce images
+        ++n_oiio;
+        const std::string err = oiio_crosscheck(work, s.name, s.frames, s.r);
+        if (!err.empty()) {
+            ++n_oiio_bad;
+            s.status = "FAIL";
+            s.r.set("reason", (s.r.get("reason").empty() ? "" : s.r.get("reason") + "; ") + err);
+            std::fprintf(stderr, "conf_report: %s: %s\n", s.name.c_str(), err.c_str());
+        }
+    }
+
     // ---- copy images -------------------------------------------------------------------
     std::error_code ec;
     fs::create_directories(out, ec);
@@ -167,9 +269,30 @@ int main(int argc, char **argv) {
             ratios_min.push_back(rm);
     }
     const double med_ratio = median(ratios);
-    const std::string ratio_s = std::isnan(med_ratio) ? "n/a" : fmt("%.2fx", med_ratio);
+    const std::string ratio_s = std::isnan(med_ratio) ? "n/a" : fmtd("%.2fx", med_ratio);
     const double med_ratio_min = median(ratios_min);
-    const std::string ratio_min_s = std::isnan(med_ratio_min) ? "n/a" : fmt("%.2fx", med_ratio_min);
+    const std::string ratio_min_s = std::isnan(med_ratio_min) ? "n/a" : fmtd("%.2fx", med_ratio_min);
+    // "Mesa deviates" checks (fixedgl's spec mode against the spec equations)
+    int n_dev = 0, n_dev_pass = 0;
+    long long n_probes = 0, n_probes_ok = 0, n_probes_dev = 0;
+    for (const Scene &s : scenes) {
+        if (s.stale || !s.r.has("spec.status") || s.r.get("spec.status") == "n/a") continue;
+        ++n_dev;
+        if (s.r.get("spec.status") == "pass") ++n_dev_pass;
+        n_probes += s.r.integer("spec.probes");
+        n_probes_ok += s.r.integer("spec.spec_ok");
+        n_probes_dev += s.r.integer("spec.deviation_seen");
+    }
+    int n_dev_na = 0;
+    for (const Scene &s : scenes)
+        if (!s.stale && s.r.get("spec.status") == "n/a") ++n_dev_na;
+    std::string dev_summary = "Mesa deviates: " + std::to_string(n_dev) + " scenes checked in fixedgl's spec mode against "
+                              "the spec equations: " + std::to_string(n_dev_pass) + " pass, " +
+                              std::to_string(n_dev - n_dev_pass) + " fail (" + std::to_string(n_probes_ok) + "/" +
+                              std::to_string(n_probes) + " probes equal the equations; Mesa deviates at " +
+                              std::to_string(n_probes_dev) + ")";
+    if (n_dev == 0 && n_dev_na > 0)
+        dev_summary = "Mesa deviates: " + std::to_string(n_dev_na) + " scenes, spec-mode check n/a (the self-test side has no spec mode)";
     const Scene *env = nullptr;
     for (const Scene &s : scenes)
         if (s.r.has("ref.gl_renderer")) {
@@ -245,6 +368,10 @@ int main(int argc, char **argv) {
          "img.px{image-rendering:pixelated;border:1px solid #bbb;background:"
          "repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/12px 12px}\n"
          ".banner{background:#ffe9a8;border:1px solid #e0b000;padding:8px 12px;border-radius:6px}\n"
+         "details.group{margin:10px 0}details.group>summary{font-size:17px;font-weight:600;cursor:pointer;padding:6px 8px;"
+         "background:#eef;border:1px solid #ccd;border-radius:6px}\n"
+         "tr.grp td{background:#e8e8f4;font-weight:600;text-align:left}\n"
+         "table.probes td,table.probes th{font-size:12.5px;padding:1px 5px}\n"
          ".note{color:#555}.legend span{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px;"
          "vertical-align:middle;border:1px solid #999}\n"
          "</style></head><body>\n";
@@ -258,9 +385,42 @@ int main(int argc, char **argv) {
       << "<div class=\"card fail\">failing<b>" << n_fail << "</b></div>"
       << "<div class=\"card skip\">skipped / not run<b>" << n_skip << " / " << n_notrun << "</b></div>"
       << "<div class=\"card skip\">median time " << esc(label) << "/OSMesa<b>" << esc(ratio_s) << "</b></div>"
+      << "<div class=\"card " << (n_dev == n_dev_pass ? "exact" : "fail") << "\">Mesa-deviates checks<b>" << n_dev_pass
+      << " / " << n_dev << "</b></div>"
       << "</div>\n<p><b>" << esc(summary) << "</b><br><span class=\"note\">median time ratio is the median over "
          "scenes of (median ms " << esc(label) << ") / (median ms llvmpipe); the same over per-scene minima: "
-      << esc(ratio_min_s) << "</span></p>\n";
+      << esc(ratio_min_s) << "</span><br>OpenImageIO cross-check: " << n_oiio << " scenes read back from PNG (unassociated "
+         "alpha) and compared with OIIO::ImageBufAlgo::compare; "
+      << (n_oiio_bad ? "<b>" + std::to_string(n_oiio_bad) + " disagree with the harness's own counts</b>"
+                     : std::string("all agree with the harness's own counts"))
+      << ".<br><b>" << esc(dev_summary) << "</b><br><span class=\"note\">For the scenes "
+         "marked &ldquo;Mesa deviates&rdquo; fixedgl is also run with FIXEDGL_MODE=spec (gating) and FIXEDGL_MODE=exact "
+         "(shown), and the probe pixels are compared with the spec's lighting equations evaluated in double "
+         "(conformance/scenes/spec_eq.c) and rounded to nearest to 8 bits.</span></p>\n";
+
+    // the scenes that need attention, first
+    {
+        bool any = false;
+        for (const Scene &s : scenes) {
+            if (s.status == "bit-exact" || s.status == "SKIP" || s.status == "not run") continue;
+            if (!any) h << "<h2>Needs attention</h2><table class=\"list\"><tr><th class=\"l\">scene</th><th class=\"l\">status</th>"
+                           "<th class=\"l\">frames differing (max &Delta; / px)</th><th class=\"l\">reason</th></tr>\n";
+            any = true;
+            std::string fr;
+            for (int f = 0; f < s.frames; ++f) {
+                const std::string k = "f" + std::to_string(f) + ".cmp.";
+                if (s.r.integer(k + "diff_pixels") || s.r.integer(k + "depth_diff_pixels"))
+                    fr += (fr.empty() ? "" : ", ") + std::to_string(f) + " (" + s.r.get(k + "max_delta") + " / " +
+                          s.r.get(k + "diff_pixels") + ")";
+            }
+            std::string why = s.r.get("reason");
+            if (why.size() > 220) why = why.substr(0, 217) + "...";
+            h << "<tr><td class=\"l\"><a href=\"#" << esc(s.name) << "\">" << esc(s.name) << "</a></td><td class=\"l "
+              << status_class(s.status) << "\">" << esc(s.status) << "</td><td class=\"l\">" << esc(fr.empty() ? "-" : fr)
+              << "</td><td class=\"l\" style=\"white-space:normal\">" << esc(why) << "</td></tr>\n";
+        }
+        if (any) h << "</table>\n";
+    }
 
     auto env_row = [&](std::ostringstream &o, const char *name, const Scene *s, const std::string &p) {
         o << "<tr><td class=\"l\">" << name << "</td>";
@@ -280,17 +440,56 @@ int main(int argc, char **argv) {
     h << "</table>\n";
     if (env) h << "<p>Mesa version: <b>" << esc(mesa_version(env->r.get("ref.gl_version"))) << "</b>. ";
     h << "Times are ms per frame (draw + glFinish, read-back excluded), the median of " << esc(env ? env->r.get("ref.reps_min", "5") : "5")
-      << " or more repetitions (short frames are repeated for at least 40 ms); images are shown without alpha (the "
+      << " or more repetitions (short frames are repeated for at least 40 ms; softpipe, which never gates, is timed once); images are shown without alpha (the "
          "comparison covers RGBA; the RGBA PNGs are in img/). The machine is shared and ctest runs scenes in parallel, so "
          "read small time ratios with care. Status: bit-exact = no pixel and no "
          "depth value differs; within = differences inside the scene's declared tolerance (reason given).</p>\n";
 
-    h << "<h2>Scenes</h2><table class=\"list\"><tr><th class=\"l\">scene</th><th class=\"l\">status</th>"
+    // per-group counts (scenes.list keeps each group's scenes together)
+    struct GroupInfo {
+        int n = 0, exact = 0, within = 0, fail = 0, other = 0;
+    };
+    std::map<std::string, GroupInfo> groups;
+    for (const Scene &s : scenes) {
+        GroupInfo &g = groups[s.group];
+        ++g.n;
+        if (s.status == "bit-exact") ++g.exact;
+        else if (s.status == "within") ++g.within;
+        else if (s.status == "FAIL" || s.status == "ERROR") ++g.fail;
+        else ++g.other;
+    }
+    auto group_line = [&](const std::string &name) {
+        const GroupInfo &g = groups[name];
+        std::string t = (name.empty() ? std::string("(no group)") : name) + " — " + std::to_string(g.n) + " scenes: " +
+                        std::to_string(g.exact) + " bit-exact";
+        if (g.within) t += ", " + std::to_string(g.within) + " within tolerance";
+        if (g.fail) t += ", " + std::to_string(g.fail) + " failing";
+        if (g.other) t += ", " + std::to_string(g.other) + " skipped / not run";
+        return t;
+    };
+    auto spec_cell = [](const KV &r) -> std::string {
+        if (!r.has("spec.status")) return "<td></td>";
+        const std::string st = r.get("spec.status");
+        if (st == "n/a") return "<td class=\"l skip\">n/a</td>";
+        return std::string("<td class=\"l ") + (st == "pass" ? "exact" : "fail") + "\">" + (st == "pass" ? "pass " : "FAIL ") +
+               esc(r.get("spec.spec_ok")) + "/" + esc(r.get("spec.probes")) + "</td>";
+    };
+
+    h << "<h2>Scenes</h2><p class=\"note\">Grouped by scene file; the per-scene sections below are folded by group "
+         "(a group with a failing scene starts open). The last column but one is the &ldquo;Mesa deviates&rdquo; "
+         "check: probes where fixedgl's spec mode equals the spec equations.</p>"
+         "<table class=\"list\"><tr><th class=\"l\">scene</th><th class=\"l\">status</th>"
          "<th>size&times;frames</th><th>tol</th><th>max &Delta;</th><th>px diff</th><th>px over</th><th>cov</th>"
          "<th>PSNR</th><th>depth &Delta;</th><th>ms " << esc(label) << "</th><th>ms llvmpipe</th><th>ratio</th>"
-         "<th>ms softpipe</th><th>softpipe vs llvmpipe<br>max &Delta; / px</th></tr>\n";
+         "<th>ms softpipe</th><th>softpipe vs llvmpipe<br>max &Delta; / px</th><th class=\"l\">Mesa deviates:<br>spec mode</th></tr>\n";
+    std::string cur_group = "\x01";
     for (const Scene &s : scenes) {
         const KV &r = s.r;
+        if (s.group != cur_group) {
+            cur_group = s.group;
+            h << "<tr class=\"grp\"><td colspan=\"16\"><a href=\"#group-" << esc(s.group) << "\">" << esc(group_line(s.group))
+              << "</a></td></tr>\n";
+        }
         h << "<tr><td class=\"l\"><a href=\"#" << esc(s.name) << "\">" << esc(s.name) << "</a></td><td class=\"l "
           << status_class(s.status) << "\">" << esc(s.stale ? "stale: " + s.r.get("status") : s.status) << "</td><td>"
           << s.w << "&times;" << s.h
@@ -305,13 +504,13 @@ int main(int argc, char **argv) {
             h << "<td>" << c[0] << "</td><td>" << c[1] << "</td><td>" << c[2] << "</td><td>" << c[3] << "</td><td>" << c[4]
               << "</td><td>" << c[5] << "</td>";
         h << "<td>" << ms(r, "fgl.ms_median") << "</td><td>" << ms(r, "ref.ms_median") << "</td><td>"
-          << (r.has("time_ratio") ? fmt("%.2f", r.num("time_ratio")) : "–") << "</td><td>" << ms(r, "sp.ms_median")
+          << (r.has("time_ratio") ? fmtd("%.2f", r.num("time_ratio")) : "–") << "</td><td>" << ms(r, "sp.ms_median")
           << "</td><td>";
         if (r.has("sp_vs_ref.max_delta"))
             h << esc(r.get("sp_vs_ref.max_delta")) << " / " << esc(r.get("sp_vs_ref.diff_pixels"));
         else
             h << "–";
-        h << "</td></tr>\n";
+        h << "</td>" << spec_cell(r) << "</tr>\n";
     }
     h << "</table>\n";
     h << "<p class=\"legend\">Heat map: grey = equal (dimmed reference)<span style=\"background:#286eff\"></span>1 step"
@@ -320,9 +519,17 @@ int main(int argc, char **argv) {
          "<span style=\"background:#00e6ff\"></span>drawn by " << esc(label) << " only. Depth heat map (only when depth "
          "differs): blue 1 LSB, green &le;16, yellow &le;4096, red more (24-bit units).</p>\n";
 
-    // per-scene sections
+    // per-scene sections, folded by group
+    cur_group = "\x01";
     for (const Scene &s : scenes) {
         const KV &r = s.r;
+        if (s.group != cur_group) {
+            if (cur_group != "\x01") h << "</details>\n";
+            cur_group = s.group;
+            const GroupInfo &g = groups[s.group];
+            h << "<details class=\"group\" id=\"group-" << esc(s.group) << "\"" << (g.fail ? " open" : "") << "><summary>"
+              << esc(group_line(s.group)) << "</summary>\n";
+        }
         h << "<div class=\"scene\" id=\"" << esc(s.name) << "\"><h3>" << esc(s.name) << " <span class=\"badge "
           << status_class(s.status) << "\">" << esc(s.stale ? "stale: " + s.r.get("status") + " (earlier run)" : s.status)
           << "</span> <span class=\"note\">" << esc(s.group) << ", "
@@ -334,6 +541,33 @@ int main(int argc, char **argv) {
           << (r.get("depth_tol_reason").empty() ? "" : " &mdash; " + esc(r.get("depth_tol_reason"))) << "</div>\n";
         if (!r.get("mesa_note").empty())
             h << "<div><b>Mesa deviates:</b> " << esc(r.get("mesa_note")) << "</div>\n";
+        if (r.has("spec.status")) {
+            const std::string st = r.get("spec.status");
+            h << "<div>Spec-mode check: <span class=\"badge " << (st == "pass" ? "exact" : st == "n/a" ? "skip" : "fail") << "\">"
+              << esc(st) << "</span> " << esc(r.get("spec.spec_ok", "0")) << "/" << esc(r.get("spec.probes", "0"))
+              << " probes: fixedgl spec mode = spec equations; Mesa deviates at " << esc(r.get("spec.deviation_seen", "0")) << "/"
+              << esc(r.get("spec.deviating", "0")) << " deviating probes; exact mode " << esc(r.get("spec.exact_ok", "0")) << "/"
+              << esc(r.get("spec.probes", "0"));
+            if (r.integer("spec.perturb")) h << " <b>(expected values perturbed by " << esc(r.get("spec.perturb")) << ")</b>";
+            if (st == "n/a") h << " &mdash; " << esc(r.get("spec.reason"));
+            h << "</div>\n<table class=\"probes\"><tr><th class=\"l\">probe</th><th>frame</th><th>x,y</th><th>Mesa llvmpipe</th>"
+                 "<th>fixedgl default</th><th>fixedgl spec</th><th>fixedgl exact</th><th>spec equations</th>"
+                 "<th>equations (float)</th><th class=\"l\">verdict</th></tr>\n";
+            for (int i = 0; r.has("probe." + std::to_string(i) + ".what"); ++i) {
+                const std::string pre = "probe." + std::to_string(i) + ".";
+                const std::string v = r.get(pre + "verdict");
+                auto cell = [&](const std::string &k, bool bold) {
+                    const std::string x = r.get(pre + k);
+                    return std::string("<td") + (bold ? " style=\"font-weight:600\"" : "") + ">" + esc(x) + "</td>";
+                };
+                const bool dev = r.integer(pre + "deviates") != 0;
+                h << "<tr><td class=\"l\">" << esc(r.get(pre + "what")) << (dev ? "" : "") << "</td><td>" << esc(r.get(pre + "frame"))
+                  << "</td><td>" << esc(r.get(pre + "xy")) << "</td>" << cell("mesa", dev) << cell("fixedgl", false)
+                  << cell("spec", false) << cell("exact", false) << cell("equations", false) << cell("equations_float", false)
+                  << "<td class=\"l " << (v.rfind("FAIL", 0) == 0 ? "fail" : "exact") << "\">" << esc(v) << "</td></tr>\n";
+            }
+            h << "</table>\n";
+        }
         if (!r.get("reason").empty()) h << "<div><b>" << esc(r.get("reason")) << "</b></div>\n";
         h << "<table><tr><th class=\"l\">comparison</th>";
         for (auto &x : heads) h << "<th>" << x << "</th>";
@@ -348,10 +582,15 @@ int main(int argc, char **argv) {
         h << "</table>\n";
         if (r.has("cmp.worst_pixel"))
             h << "<div class=\"note\">worst pixel (x,y from the top left): " << esc(r.get("cmp.worst_pixel")) << "</div>\n";
+        if (r.has("oiio.status"))
+            h << "<div class=\"note\">OIIO::ImageBufAlgo::compare (" << esc(label) << " vs llvmpipe, all frames): max error "
+              << esc(r.get("oiio.maxerror")) << ", fails " << esc(r.get("oiio.nfail")) << ", PSNR " << esc(r.get("oiio.psnr"))
+              << " &mdash; " << esc(r.get("oiio.status")) << " with the harness's counts (" << esc(r.get("oiio.compared"))
+              << " comparisons incl. softpipe)</div>\n";
         h << "<div>ms per frame, median (min): " << esc(label) << " <b>" << ms(r, "fgl.ms_median") << "</b> ("
           << ms(r, "fgl.ms_min") << "), OSMesa llvmpipe <b>" << ms(r, "ref.ms_median") << "</b> (" << ms(r, "ref.ms_min")
           << "), softpipe " << ms(r, "sp.ms_median") << " (" << ms(r, "sp.ms_min") << ")";
-        if (r.has("time_ratio")) h << " &mdash; ratio " << esc(label) << "/llvmpipe " << fmt("%.2f", r.num("time_ratio"));
+        if (r.has("time_ratio")) h << " &mdash; ratio " << esc(label) << "/llvmpipe " << fmtd("%.2f", r.num("time_ratio"));
         h << "</div>\n";
         // integer zoom (pixelated): about 256 px for one frame, about 128 px per frame otherwise
         const int target = s.frames > 1 ? 128 : 256;
@@ -389,13 +628,15 @@ int main(int argc, char **argv) {
                       << "px;border:1px dashed #bbb;display:flex;align-items:center;justify-content:center;color:#999\">"
                          "not available</div>";
                 else
-                    h << "<a href=\"" << esc(src) << "\"><img class=\"px\" src=\"" << esc(src) << "\" width=\"" << dw
+                    h << "<a href=\"" << esc(src) << "\"><img loading=\"lazy\" class=\"px\" src=\"" << esc(src) << "\" width=\"" << dw
                       << "\" height=\"" << dh << "\" alt=\"" << esc(cap) << "\"></a>";
                 h << "<figcaption>" << esc(cap) << "</figcaption></figure>";
             };
             fig(fimg, label);
             fig(oimg, "OSMesa llvmpipe");
             fig(himg, "difference");
+            std::string specimg = copy_img(s, "fixedgl_spec/view_" + fs_ + ".png", "fixedgl_spec_" + fs_ + ".png");
+            if (!specimg.empty()) fig(specimg, label + " spec mode");
             if (!zimg.empty()) fig(zimg, "depth difference");
             h << "<figure style=\"max-width:110px\"><figcaption>softpipe: ";
             if (!spimg.empty()) h << "<a href=\"" << esc(spimg) << "\">image</a>";
@@ -408,6 +649,12 @@ int main(int argc, char **argv) {
         }
         h << "</div></div>\n";
     }
+    if (cur_group != "\x01") h << "</details>\n";
+    // following a link to a scene (or group) opens the folded group around it
+    h << "<script>function openTarget(){var id=decodeURIComponent(location.hash.slice(1));if(!id)return;"
+         "var e=document.getElementById(id);if(!e)return;for(var p=e;p;p=p.parentElement)"
+         "if(p.tagName==='DETAILS')p.open=true;e.scrollIntoView();}"
+         "window.addEventListener('hashchange',openTarget);window.addEventListener('load',openTarget);</script>\n";
     h << "</body></html>\n";
 
     // ---- Markdown ---------------------------------------------------------------------
@@ -424,7 +671,7 @@ int main(int argc, char **argv) {
     }
     m << "| scenes | bit-exact | within tolerance | failing | skipped | not run | median time " << label << "/OSMesa |\n"
       << "|---|---|---|---|---|---|---|\n| " << scenes.size() << " | " << n_exact << " | " << n_within << " | " << n_fail
-      << " | " << n_skip << " | " << n_notrun << " | " << ratio_s << " |\n\n**" << summary << "**\n\n";
+      << " | " << n_skip << " | " << n_notrun << " | " << ratio_s << " |\n\n**" << summary << "**\n\n**" << dev_summary << "**\n\n";
     m << "## Environment\n\n| side | GL_RENDERER | GL_VERSION | GL_SUBPIXEL_BITS | library |\n|---|---|---|---|---|\n";
     auto menv = [&](const char *name, const Scene *s, const std::string &p) {
         if (!s) {
@@ -449,7 +696,7 @@ int main(int argc, char **argv) {
         if (c.empty()) m << md(r.get("reason")) << " | | | | | | ";
         else m << c[0] << " | " << c[1] << " | " << c[2] << " | " << c[3] << " | " << c[4] << " | " << c[5] << " | ";
         m << ms(r, "fgl.ms_median") << " | " << ms(r, "ref.ms_median") << " | "
-          << (r.has("time_ratio") ? fmt("%.2f", r.num("time_ratio")) : "–") << " | " << ms(r, "sp.ms_median") << " | "
+          << (r.has("time_ratio") ? fmtd("%.2f", r.num("time_ratio")) : "–") << " | " << ms(r, "sp.ms_median") << " | "
           << (r.has("sp_vs_ref.max_delta") ? r.get("sp_vs_ref.max_delta") + " / " + r.get("sp_vs_ref.diff_pixels") + " px"
                                            : "–")
           << " |\n";
@@ -461,6 +708,20 @@ int main(int argc, char **argv) {
           << (r.get("tol_reason").empty() ? "" : " — " + r.get("tol_reason")) << "; depth " << r.get("depth_tol_delta", "0")
           << "/" << r.get("depth_tol_pixels", "0") << "\n\n";
         if (!r.get("mesa_note").empty()) m << "Mesa deviates: " << r.get("mesa_note") << "\n\n";
+        if (r.has("spec.status")) {
+            m << "Spec-mode check: **" << r.get("spec.status") << "**, " << r.get("spec.spec_ok", "0") << "/" << r.get("spec.probes", "0")
+              << " probes equal the spec equations; Mesa deviates at " << r.get("spec.deviation_seen", "0") << "/"
+              << r.get("spec.deviating", "0") << "\n\n| probe | frame | x,y | Mesa | fixedgl default | fixedgl spec | fixedgl exact | "
+                 "spec equations | equations (float) | verdict |\n|---|---|---|---|---|---|---|---|---|---|\n";
+            for (int i = 0; r.has("probe." + std::to_string(i) + ".what"); ++i) {
+                const std::string pre = "probe." + std::to_string(i) + ".";
+                m << "| " << md(r.get(pre + "what")) << " | " << r.get(pre + "frame") << " | " << r.get(pre + "xy") << " | "
+                  << r.get(pre + "mesa") << " | " << r.get(pre + "fixedgl") << " | " << r.get(pre + "spec") << " | "
+                  << r.get(pre + "exact") << " | " << r.get(pre + "equations") << " | " << r.get(pre + "equations_float") << " | "
+                  << md(r.get(pre + "verdict")) << " |\n";
+            }
+            m << "\n";
+        }
         if (!r.get("reason").empty()) m << "**" << r.get("reason") << "**\n\n";
         bool any = false;
         for (const Row &row : rows) {
@@ -521,6 +782,11 @@ int main(int argc, char **argv) {
         s.set("median_time_ratio_of_minima", ratio_min_s);
         s.set("side", side);
         s.set("summary", summary);
+        s.set("deviation_summary", dev_summary);
+        s.set("oiio_scenes", n_oiio);
+        s.set("oiio_disagree", n_oiio_bad);
+        s.set("deviation_scenes", n_dev);
+        s.set("deviation_pass", n_dev_pass);
         ok = ok && s.save((fs::path(out) / "summary.txt").string());
     }
     if (!ok) {
@@ -530,6 +796,10 @@ int main(int argc, char **argv) {
     std::string where = fs::absolute(fs::path(out) / "index.html").lexically_normal().string();
     if (side == "none")
         std::printf("conformance: fixedgl side NOT BUILT (no CMake target fixedgl_osmesa); reference rendered only\n");
-    std::printf("conformance: %s\nconformance: report %s\n", summary.c_str(), where.c_str());
+    std::printf("conformance: %s\nconformance: %s\nconformance: report %s\n", summary.c_str(), dev_summary.c_str(), where.c_str());
+    if (n_oiio_bad) {
+        std::printf("conformance: OIIO cross-check FAILED for %d of %d scenes (see above)\n", n_oiio_bad, n_oiio);
+        return 1;
+    }
     return (fail_exit && n_fail) ? 1 : 0;
 }

@@ -79,6 +79,10 @@ bool Clipper::clipLine(const ProcessedVertex& a, const ProcessedVertex& b, Proce
   }
   if (b.clipMask) {
     interpolate(outB, t1, b, a);
+    if (flatShade_) {  // the trimmed provoking end keeps its own flat colour
+      std::memcpy(outB.front, b.front, sizeof(outB.front));
+      std::memcpy(outB.back, b.back, sizeof(outB.back));
+    }
   } else {
     outB = b;
   }

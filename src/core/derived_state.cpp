@@ -1,5 +1,6 @@
 #include "core/derived_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -288,6 +289,14 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   fs.depthFunc = st.depth.func;
   fs.depthWrite = st.depth.writeMask;
   fs.alphaTest = st.color.alphaTestEnabled;
+  fs.stencilTest = st.stencil.testEnabled && fb.hasStencil;
+  fs.stencilFunc = st.stencil.func;
+  fs.stencilRef8 = static_cast<uint32_t>(std::clamp(st.stencil.ref, 0, 255));
+  fs.stencilValueMask = st.stencil.valueMask & 0xffu;
+  fs.stencilWriteMask = st.stencil.writeMask & 0xffu;
+  fs.stencilFailOp = st.stencil.failOp;
+  fs.stencilDepthFailOp = st.stencil.depthFailOp;
+  fs.stencilPassOp = st.stencil.passOp;
   fs.alphaFunc = st.color.alphaFunc;
   fs.alphaRef = st.color.alphaRef;
   fs.alphaRef8 = refmath::floatToUnorm8(st.color.alphaRef);
@@ -314,7 +323,7 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
     fs.ymin = static_cast<int>(std::min<int64_t>(std::max<int64_t>(fs.ymin, int64_t(fb.height) - 1 - gy1), fb.height));
     fs.ymax = static_cast<int>(std::max<int64_t>(std::min<int64_t>(fs.ymax, int64_t(fb.height) - 1 - gy0), -1));
   }
-  d.drawsNothing = fs.drawsNothing() || (mask == 0 && !(fs.depthTest && fs.depthWrite));
+  d.drawsNothing = fs.drawsNothing() || (mask == 0 && !(fs.depthTest && fs.depthWrite) && !fs.stencilTest);
 
   d.line = raster::LineState{};
   d.line.width = rs.lineWidth;

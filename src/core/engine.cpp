@@ -58,6 +58,10 @@ void Engine::attachColorBuffer(void* buffer, int width, int height, int rowLengt
     fb_.color = static_cast<uint8_t*>(buffer);
     fb_.ownedColor.clear();
   } else {
+    // The row length describes a caller's buffer; the context's own has rows of
+    // exactly `width` pixels (a shorter row length allocated too little, a huge
+    // one allocated without bound).
+    fb_.colorRowLength = width;
     fb_.ownedColor.assign(static_cast<size_t>(fb_.colorRowLength) * static_cast<size_t>(height) * 4, 0);
     fb_.color = fb_.ownedColor.data();
   }
@@ -137,6 +141,7 @@ void Engine::end() {
   inBeginEnd_ = false;
   GLenum mode = beginMode_;
   const int count = static_cast<int>(batch_.size()) - beginStart_;
+  if (count > 0) storedSinceFlush_ = true;
   // The reference's prim conversions before merging.
   if (mode == GL_LINE_STRIP && count == 2) mode = GL_LINES;
   if ((mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN) && count == 3) mode = GL_TRIANGLES;
@@ -222,9 +227,13 @@ void Engine::updateColorMaterialFromCurrent() {
 
 void Engine::flushVertices() {
   if (inBeginEnd_) return;  // only materials change inside Begin/End, handled by processPendingVertices
-  const bool drew = !prims_.empty();
   flushVerticesKeepFormat();
-  if (drew) formatHasPosition_ = formatHasColor_ = false;
+  // The reference resets its vertex format at a flush once a glEnd has stored
+  // vertices, even if they were already drawn by a format upgrade.
+  if (storedSinceFlush_) {
+    formatHasPosition_ = formatHasColor_ = false;
+    storedSinceFlush_ = false;
+  }
 }
 
 void Engine::flushVerticesKeepFormat() {

@@ -174,6 +174,7 @@ class Engine {
   // colour given only before the first glBegin of a batch is not per-vertex.
   bool formatHasPosition_ = false;
   bool formatHasColor_ = false;
+  bool storedSinceFlush_ = false;  // a glEnd stored vertices since the last full flush
   bool batchFromArrays_ = false;  // the batch came from glDrawArrays/glDrawElements
   BatchInputs batchInputs() const;
 

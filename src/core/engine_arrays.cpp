@@ -43,17 +43,18 @@ float fetchRaw(GLenum type, const uint8_t* p) {
   }
 }
 
-// Normalised component as the reference's vertex fetch converts it: unsigned
-// types as x * (1 / (2^n - 1)) with the scale rounded to float; signed types
-// with the GL 1.x (2x + 1) / (2^n - 1) rule.
+// Normalised component as the reference's vertex fetch converts it (the arrays
+// become UNORM/SNORM vertex formats): x * (1 / (2^n - 1)) with the scale
+// rounded to float, and for signed types the GL 4.2 rule x / (2^(n-1) - 1)
+// clamped at -1 — unlike the immediate-mode glColor3b, which uses (2x + 1) / 255.
 float fetchNormalized(GLenum type, const uint8_t* p) {
   switch (type) {
     case GL_UNSIGNED_BYTE: return static_cast<float>(load<uint8_t>(p)) * static_cast<float>(1.0 / 255.0);
     case GL_UNSIGNED_SHORT: return static_cast<float>(load<uint16_t>(p)) * static_cast<float>(1.0 / 65535.0);
     case GL_UNSIGNED_INT: return static_cast<float>(load<uint32_t>(p) * (1.0 / 4294967295.0));
-    case GL_BYTE: return (2.0f * static_cast<float>(load<int8_t>(p)) + 1.0f) * (1.0f / 255.0f);
-    case GL_SHORT: return (2.0f * static_cast<float>(load<int16_t>(p)) + 1.0f) * (1.0f / 65535.0f);
-    case GL_INT: return static_cast<float>((2.0 * load<int32_t>(p) + 1.0) * (1.0 / 4294967295.0));
+    case GL_BYTE: return std::max(static_cast<float>(load<int8_t>(p)) * static_cast<float>(1.0 / 127.0), -1.0f);
+    case GL_SHORT: return std::max(static_cast<float>(load<int16_t>(p)) * static_cast<float>(1.0 / 32767.0), -1.0f);
+    case GL_INT: return std::max(static_cast<float>(load<int32_t>(p) * (1.0 / 2147483647.0)), -1.0f);
     case GL_DOUBLE: return static_cast<float>(load<double>(p));
     default: return load<float>(p);
   }
@@ -223,13 +224,15 @@ void Engine::arrayElement(GLint i) {
   if (i < 0) return;  // no error in the reference; fixedgl refuses to read before the array
   RawVertex v;
   fetchArrayElement(i, v);
-  // glArrayElement also sets the current attributes it sources.
+  // glArrayElement behaves as the glColor/glNormal/glTexCoord/glEdgeFlag/glVertex
+  // calls for the enabled arrays, in that order: it sets the current values,
+  // makes them per-vertex data, and emits a vertex when the vertex array is on.
   const ClientArrays& A = st_.arrays;
-  if (A.color.enabled) st_.current.color = {v.color[0], v.color[1], v.color[2], v.color[3]};
-  if (A.normal.enabled) st_.current.normal = {v.normal[0], v.normal[1], v.normal[2]};
-  if (A.texCoord.enabled) st_.current.texCoord = {v.texCoord[0], v.texCoord[1], v.texCoord[2], v.texCoord[3]};
-  if (A.edgeFlag.enabled) st_.current.edgeFlag = v.edgeFlag;
-  if (A.vertex.enabled && inBeginEnd_) batch_.push_back(v);
+  if (A.edgeFlag.enabled) edgeFlag(v.edgeFlag);
+  if (A.texCoord.enabled) texCoord(v.texCoord[0], v.texCoord[1], v.texCoord[2], v.texCoord[3]);
+  if (A.color.enabled) color(v.color[0], v.color[1], v.color[2], v.color[3]);
+  if (A.normal.enabled) normal(v.normal[0], v.normal[1], v.normal[2]);
+  if (A.vertex.enabled) vertex(v.position[0], v.position[1], v.position[2], v.position[3]);
 }
 
 bool Engine::validateDrawMode(GLenum mode) {

@@ -22,6 +22,11 @@ struct FragmentState {
   GLenum blendSrc = GL_ONE, blendDst = GL_ZERO;
   uint8_t blendColor8[4]{};  // GL_BLEND_COLOR in the buffer's unorm8
   uint32_t colorWriteMask = 0xffffffffu;  // byte mask over RGBA8
+  bool stencilTest = false;
+  GLenum stencilFunc = GL_ALWAYS;
+  uint32_t stencilRef8 = 0;  // reference clamped to the 8 stencil bits
+  uint32_t stencilValueMask = 0xff, stencilWriteMask = 0xff;
+  GLenum stencilFailOp = GL_KEEP, stencilDepthFailOp = GL_KEEP, stencilPassOp = GL_KEEP;
   bool colorSum = false;                  // add the secondary colour (separate specular)
   // Drawable region in the Y-down pixel space: framebuffer ∩ scissor, inclusive.
   int xmin = 0, ymin = 0, xmax = -1, ymax = -1;

@@ -9,6 +9,10 @@ namespace {
 constexpr int kSubpixelOrder = 8;  // 1/256 pixel fixed point, as llvmpipe
 constexpr int kSubpixelOne = 1 << kSubpixelOrder;
 constexpr float kPixelCenter = 0.5f;
+// Window coordinates of real vertices stay within +-65536 pixels (the viewport
+// bounds); beyond 2^20 only the clipper's float rounding at ~1e30 coordinates
+// goes, and 1/256 fixed point would soon overflow an int.
+constexpr float kMaxSetupCoordinate = 1048576.0f;
 
 // Mesa's util_iround on x86-64: round half away from zero through a float add
 // (not the round-to-nearest-even conversion triangle setup uses).
@@ -237,8 +241,11 @@ bool setupLine(const SetupVertex& v0, const SetupVertex& v1, const LineState& st
   const float lengthSquared = dx * dx + dy * dy;
   if (lengthSquared == 0) return false;
   // Non-finite endpoints (NaN/Inf positions that pass the clip test) draw
-  // nothing, as in the reference; this also keeps the snapping below defined.
-  if (!std::isfinite(v0.x) || !std::isfinite(v0.y) || !std::isfinite(v1.x) || !std::isfinite(v1.y)) return false;
+  // nothing, as in the reference; so do endpoints beyond kMaxSetupCoordinate,
+  // which only the clipper's float rounding at ~1e30 coordinates produces (the
+  // reference's snap turns them into INT_MIN). Keeps the snapping defined.
+  for (const float c : {v0.x, v0.y, v1.x, v1.y})
+    if (!(std::fabs(c) < kMaxSetupCoordinate)) return false;
 
   // GL clamps to the implementation range [1, 255]; the width is then a whole number
   // of pixels.
@@ -293,6 +300,9 @@ void stippleLine(const SetupVertex& v0, const SetupVertex& v1, const LineState& 
                  std::vector<LineSegment>& segments) {
   segments.clear();
   if (resetCounter) stipple.counter = 0;
+  // Endpoints setupLine rejects give no segments (and no 2^31-pixel stipple walk).
+  for (const float c : {v0.x, v0.y, v1.x, v1.y})
+    if (!(std::fabs(c) < kMaxSetupCoordinate)) return;
 
   // Flat varyings first get the provoking vertex's value on both ends, so the split
   // points interpolate a constant.

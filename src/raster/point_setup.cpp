@@ -9,6 +9,9 @@ namespace {
 constexpr int kSubpixelOrder = 8;
 constexpr int kSubpixelOne = 1 << kSubpixelOrder;
 constexpr float kMaxPointSize = 255.0f;
+// Real vertices stay within +-65536 pixels (the viewport bounds); beyond 2^20
+// only the clipper's rounding at ~1e30 coordinates goes.
+constexpr float kMaxSetupCoordinate = 1048576.0f;
 
 // Mesa's util_iround on x86-64: round half away from zero through a float add.
 int roundHalfAway(float f) {
@@ -20,8 +23,9 @@ int snapToSubpixel(float a) { return roundHalfAway(static_cast<float>(kSubpixelO
 }  // namespace
 
 bool setupPoint(const SetupVertex& v, const PointState& state, RasterPrim& out) {
-  // Non-finite positions draw nothing (as in the reference) and would overflow the snapping.
-  if (!std::isfinite(v.x) || !std::isfinite(v.y)) return false;
+  // Non-finite positions draw nothing (as in the reference); so do positions
+  // beyond kMaxSetupCoordinate, which would overflow the fixed-point snapping.
+  if (!(std::fabs(v.x) < kMaxSetupCoordinate) || !(std::fabs(v.y) < kMaxSetupCoordinate)) return false;
   // A NaN size (glPointSize accepts it) draws 1 pixel, as the reference does.
   const float size = std::isnan(state.size) ? 1.0f : state.size > kMaxPointSize ? kMaxPointSize : state.size;
 

@@ -28,6 +28,7 @@ std::string describeFragmentKernel(const FragmentState& fs) {
   if (fs.alphaTest) s += "+alpha";
   if (fs.blend) s += "+blend";
   if (fs.colorSum) s += "+colorsum";
+  if (fs.stencilTest) s += "+stencil";
   s += hostHasFma() ? ",fma" : ",nofma";
   return s;
 }

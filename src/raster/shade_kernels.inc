@@ -9,7 +9,8 @@ enum ShadeFlag : int {
   kAlphaTest = 1 << 2,
   kColorSum = 1 << 3,
   kPerspective = 1 << 4,
-  kShadeFlagCount = 1 << 5,
+  kStencil = 1 << 5,
+  kShadeFlagCount = 1 << 6,
 };
 constexpr int kRuntime = -1;
 
@@ -20,6 +21,7 @@ int flagsFor(const RasterPrim& p, const FragmentState& fs) {
   if (fs.alphaTest) f |= kAlphaTest;
   if (fs.colorSum) f |= kColorSum;
   if (p.perspectiveMask != 0) f |= kPerspective;
+  if (fs.stencilTest) f |= kStencil;
   return f;
 }
 
@@ -72,6 +74,24 @@ inline uint32_t toZ24(float z) {
   return static_cast<uint32_t>(static_cast<int32_t>(__builtin_nearbyintf(z * 16777215.0f)));
 }
 
+// The GL stencil operation on the 8-bit stored value, through the write mask.
+inline void writeStencil(const FragmentState& fs, GLenum op, uint32_t stored, uint32_t* ds) {
+  uint32_t v = stored;
+  switch (op) {
+    case GL_ZERO: v = 0; break;
+    case GL_REPLACE: v = fs.stencilRef8; break;
+    case GL_INCR: v = stored < 255 ? stored + 1 : 255; break;
+    case GL_DECR: v = stored > 0 ? stored - 1 : 0; break;
+    case GL_INVERT: v = ~stored & 0xffu; break;
+    case GL_INCR_WRAP: v = (stored + 1) & 0xffu; break;
+    case GL_DECR_WRAP: v = (stored - 1) & 0xffu; break;
+    default: return;  // GL_KEEP
+  }
+  const uint32_t mask = fs.stencilWriteMask & 0xffu;
+  const uint32_t merged = (stored & ~mask) | (v & mask);
+  *ds = (*ds & 0x00ffffffu) | (merged << 24);
+}
+
 inline float evalPlane(const Plane& p, float fx, float fy) { return mulAdd(p.dady, fy, mulAdd(p.dadx, fx, p.a0)); }
 
 template <int Flags>
@@ -82,6 +102,7 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
   const bool alphaTest = flags & kAlphaTest;
   const bool colorSum = flags & kColorSum;
   const bool perspective = flags & kPerspective;
+  const bool stencilTest = flags & kStencil;
 
   const int x0 = std::max(prim.xmin, fs.xmin), x1 = std::min(prim.xmax, fs.xmax);
   const int y0 = std::max(prim.ymin, fs.ymin), y1 = std::min(prim.ymax, fs.ymax);
@@ -122,7 +143,26 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
         if (!compareAlpha(fs.alphaFunc, float(a8), float(fs.alphaRef8))) continue;
       }
 
-      if (depthTest) {
+      if (stencilTest) {
+        // Stencil in the high 8 bits of the packed depth/stencil word; the depth
+        // test only runs for fragments that pass the stencil test.
+        uint32_t* ds = depthRow + px;
+        const uint32_t stored = *ds >> 24;
+        const uint32_t ref = fs.stencilRef8;
+        if (!compareDepth(fs.stencilFunc, ref & fs.stencilValueMask, stored & fs.stencilValueMask)) {
+          writeStencil(fs, fs.stencilFailOp, stored, ds);
+          continue;
+        }
+        bool depthPass = true;
+        uint32_t z24 = 0;
+        if (depthTest) {
+          z24 = toZ24(evalPlane(prim.z, fx, fy) + prim.zOffset);
+          depthPass = compareDepth(fs.depthFunc, z24, *ds & 0x00ffffffu);
+        }
+        writeStencil(fs, depthPass ? fs.stencilPassOp : fs.stencilDepthFailOp, stored, ds);
+        if (!depthPass) continue;
+        if (depthTest && fs.depthWrite) *ds = (*ds & 0xff000000u) | z24;
+      } else if (depthTest) {
         const float z = evalPlane(prim.z, fx, fy) + prim.zOffset;
         const uint32_t z24 = toZ24(z);
         uint32_t* dz = depthRow + px;
