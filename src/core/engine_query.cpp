@@ -295,7 +295,8 @@ const GLubyte* Engine::getString(GLenum name) {
   if (rejectInsideBeginEnd()) return nullptr;
   static const char* kVendor = "fixedgl";
   static const char* kRenderer = "fixedgl (software GL 1.x fixed function)";
-  static const char* kVersion = "1.3 fixedgl 0.1";
+  // GL 1.1 is the API surface; the parts not rendered yet are named so the string tells the truth.
+  static const char* kVersion = "1.1 fixedgl 0.1 (not yet: texturing, fog, display lists, accumulation, evaluators, selection)";
   static const char* kExtensions = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>(kVendor);
