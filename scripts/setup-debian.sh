@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git python3
   libosmesa6-dev libgl-dev libglu1-mesa-dev mesa-common-dev khronos-api
-  libglfw3-dev libglm-dev libopenimageio-dev
+  libglfw3-dev libglm-dev libopenimageio-dev zlib1g-dev
+  libglut-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   clang libclang-rt-14-dev
