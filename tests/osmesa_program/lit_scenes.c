@@ -63,5 +63,7 @@ int main(int argc, char** argv) {
   glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
   fwrite(depth, 4, W * H, stdout);
   OSMesaDestroyContext(ctx);
+  free(depth);
+  free(buf);
   return 0;
 }
