@@ -61,3 +61,6 @@ if(SYSTEM_OSMESA)
   endforeach()
 endif()
 add_subdirectory(programs)
+
+# Reliability: determinism of rendered bytes and a replay of the fuzz seed corpus.
+add_subdirectory(fuzz)

@@ -72,6 +72,14 @@ bool setupTriangle(const SetupVertex& in0, const SetupVertex& in1, const SetupVe
     if (!std::isfinite(v[i]->x) || !std::isfinite(v[i]->y)) return false;
   Fixed f[3];
   for (int i = 0; i < 3; ++i) f[i] = {snapToFixed(v[i]->x), snapToFixed(v[i]->y)};
+  // Snapped coordinates beyond +-2^29 (2^21 pixels; real vertices stay within
+  // +-65536, only the clipper's rounding at ~1e30 coordinates goes further)
+  // could overflow the 64-bit area and edge products: draw nothing. The
+  // out-of-range value INT32_MIN keeps its meaning (and stays overflow-free).
+  constexpr int64_t kMaxFixed = int64_t(1) << 29;
+  for (const Fixed& p : f)
+    for (const int64_t c : {p.x, p.y})
+      if (c != std::numeric_limits<int32_t>::min() && (c >= kMaxFixed || c <= -kMaxFixed)) return false;
   const int64_t area = (f[0].x - f[1].x) * (f[2].y - f[0].y) - (f[2].x - f[0].x) * (f[0].y - f[1].y);
   if (area == 0) return false;
   // Positive area in this Y-down space is counter-clockwise in GL window space.
