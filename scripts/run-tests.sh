@@ -19,3 +19,6 @@ export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
 # speed or the second opinion: one timed repetition, no softpipe run.
 export CONF_SOFTPIPE=0 CONF_REPS=1 CONF_MIN_TIME_MS=0
 run build-asan -DCMAKE_BUILD_TYPE=Debug -DFIXEDGL_SANITIZE=ON -DFIXEDGL_BUILD_BENCH=OFF
+echo "== bounded fuzz run (libFuzzer over fixedgl's GL entry points, clang ASan+UBSan)"
+unset ASAN_OPTIONS UBSAN_OPTIONS
+"$root/tests/fuzz/run.sh" "${FUZZ_TIME:-60}"

@@ -234,7 +234,7 @@ inline void arrays() {
   glMatrixMode(GL_PROJECTION);
   glOrtho(-1, 1, -1, 1, -1, 1);
   glMatrixMode(GL_MODELVIEW);
-  static std::vector<float> xy, rgba;
+  std::vector<float> xy, rgba;  // per call: scenes run on several threads at once
   xy.clear();
   rgba.clear();
   for (int i = 0; i < 40; ++i) {

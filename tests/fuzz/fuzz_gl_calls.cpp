@@ -58,6 +58,7 @@ struct Block {
   std::unique_ptr<T[]> p;
   size_t n;
   explicit Block(size_t count) : p(new T[count]()), n(count) {}
+  Block(size_t count, bool /*uninitialised*/) : p(new T[count]), n(count) {}  // the caller fills it
   T* get() { return p.get(); }
 };
 
@@ -87,8 +88,8 @@ class Session {
     if (rng_ == 0) rng_ = 1;
     const uint8_t arenaSel = in_.u8();
     static constexpr size_t kArenaSizes[] = {64, 1024, 65536, 65536, 1 << 21};
-    arena_ = std::make_unique<Block<uint8_t>>(kArenaSizes[arenaSel % 5]);
-    fillArena(0, arena_->n, arenaSel >> 4);
+    arenaSize_ = kArenaSizes[arenaSel % 5];  // allocated and filled at first use
+    arenaStyle_ = static_cast<uint8_t>(arenaSel >> 4);
     const uint8_t options = in_.u8();  // (separate statements: argument evaluation order is unspecified)
     const int w = smallDim();
     const int h = smallDim();
@@ -219,31 +220,45 @@ class Session {
   }
 
   // ------------------------------------------------------------ arena (client arrays)
-  void fillArena(size_t offset, size_t bytes, uint8_t style) {
-    uint8_t* a = arena_->get();
-    bytes = std::min(bytes, arena_->n - offset);
-    uint32_t s = rng_ | 1u;
-    for (size_t i = 0; i + 4 <= bytes; i += 4) {
-      float f;
-      switch (style & 3) {
-        case 0: f = signedUnit(s) * 2.0f; break;                       // ordinary coordinates and colours
-        case 1: f = kFloats[xorshift(s) % kFloatCount]; break;         // the interesting values
-        case 2: { const uint32_t bits = xorshift(s); std::memcpy(&f, &bits, 4); break; }  // any bits
-        default: f = static_cast<float>(static_cast<int>(xorshift(s) % 64) - 32); break;  // small integers
-      }
-      std::memcpy(a + offset + i, &f, 4);
+  Block<uint8_t>& arena() {
+    if (!arena_) {
+      arena_ = std::make_unique<Block<uint8_t>>(arenaSize_, true);  // every byte is filled below
+      fillArena(0, arena_->n, arenaStyle_);
     }
+    return *arena_;
+  }
+
+  void fillArena(size_t offset, size_t bytes, uint8_t style) {
+    uint8_t* a = arena().get();
+    bytes = std::min(bytes, arena().n - offset);
+    uint32_t s = rng_ | 1u;
+    uint8_t* p = a + offset;
+    const size_t words = bytes / 4;
+    auto fill = [&](auto next) {  // one loop per style (this runs over megabytes)
+      for (size_t i = 0; i < words; ++i) {
+        const float f = next();
+        std::memcpy(p + 4 * i, &f, 4);
+      }
+    };
+    switch (style & 3) {
+      case 0: fill([&] { return signedUnit(s) * 2.0f; }); break;                // ordinary coordinates and colours
+      case 1: fill([&] { return kFloats[xorshift(s) % kFloatCount]; }); break;  // the interesting values
+      case 2: fill([&] { return std::bit_cast<float>(xorshift(s)); }); break;    // any bits
+      default: fill([&] { return static_cast<float>(static_cast<int>(xorshift(s) % 64) - 32); }); break;
+    }
+    std::memcpy(p + 4 * words, &s, bytes % 4);  // (sizes are multiples of 4; a tail gets bits too)
   }
 
   const uint8_t* arenaPointer() {
     const uint8_t mode = in_.u8();
-    const size_t n = arena_->n;
+    if (mode % 5 == 0) return nullptr;
+    uint8_t* a = arena().get();
+    const size_t n = arena().n;
     switch (mode % 5) {
-      case 0: return nullptr;
-      case 1: return arena_->get() + in_.u32() % (n + 1);
-      case 2: return arena_->get() + n - in_.u32() % (n + 1);
-      case 3: return arena_->get() + (in_.u8() % 64) * 4 % (n + 1);  // near the start, aligned
-      default: return arena_->get();
+      case 1: return a + in_.u32() % (n + 1);
+      case 2: return a + n - in_.u32() % (n + 1);
+      case 3: return a + (in_.u8() % 64) * 4 % (n + 1);  // near the start, aligned
+      default: return a;
     }
   }
 
@@ -258,7 +273,8 @@ class Session {
   bool enabledArrays(std::vector<ArrayView>& out) {
     out.clear();
     const fgl::ClientArrays& A = ctx_->engine().state().arrays;
-    const auto base = reinterpret_cast<uintptr_t>(arena_->get());
+    // (No arena yet: no array can point into it, and nothing fits.)
+    const auto base = arena_ ? reinterpret_cast<uintptr_t>(arena_->get()) : uintptr_t(0);
     auto add = [&](const fgl::ClientArray& a, int comps, int bytesPerComponent) {
       if (!a.enabled || !a.pointer) return true;
       if (comps < 1 || comps > 4 || bytesPerComponent == 0) return false;
@@ -276,7 +292,7 @@ class Session {
 
   // Elements lo..hi of every enabled array lie inside the arena.
   bool fits(const std::vector<ArrayView>& views, int64_t lo, int64_t hi) const {
-    const int64_t n = static_cast<int64_t>(arena_->n);
+    const int64_t n = arena_ ? static_cast<int64_t>(arena_->n) : 0;
     for (const ArrayView& v : views) {
       for (const int64_t i : {lo, hi}) {
         const int64_t start = v.offset + v.stride * i;
@@ -727,14 +743,14 @@ class Session {
 
   void arenaWrite() {
     const uint8_t mode = in_.u8();
-    const size_t offset = in_.u32() % arena_->n;
+    const size_t offset = in_.u32() % arena().n;
     const size_t len = in_.u8();
     if (mode & 1) {
       fillArena(offset & ~size_t(3), len * 4, mode >> 1);
       rng_ = rng_ * 1664525u + 1013904223u;
       return;
     }
-    for (size_t i = 0; i < len && offset + i < arena_->n; ++i) arena_->get()[offset + i] = in_.u8();
+    for (size_t i = 0; i < len && offset + i < arena().n; ++i) arena().get()[offset + i] = in_.u8();
   }
 
   // ------------------------------------------------------------ queries
@@ -973,6 +989,8 @@ class Session {
 
   Reader& in_;
   uint32_t rng_ = 1;
+  size_t arenaSize_ = 0;
+  uint8_t arenaStyle_ = 0;
   std::unique_ptr<Block<uint8_t>> arena_;
   std::unique_ptr<Block<uint8_t>> surface_;  // the caller's colour buffer (null: the context owns one)
   std::unique_ptr<fgl::Context> ctx_;

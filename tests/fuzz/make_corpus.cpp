@@ -64,8 +64,11 @@ int main(int argc, char** argv) {
     s.op(kDisable).u8(kSelRaw32).u32(0xdeadbeef).op(kIsEnabled).e(kCaps, GL_MULTISAMPLE);
     s.op(kCullFace).e(kFaces, GL_FRONT_AND_BACK).op(kFrontFace).e(kFrontFaces, GL_CW);
     s.op(kPolygonMode).e(kFaces, GL_LEFT).e(kPolygonModes, GL_LINE);
-    s.op(kPolygonOffset).f(kNaN).f(kInf).op(kLineWidth).f(kNaN).op(kLineWidth).f(-1.0f);
-    s.op(kLineStipple).i(kIntMin).u16(0xa5a5).op(kPointSize).f(kNaN).op(kPointSize).f(kInf);
+    s.op(kPolygonOffset).f(kNaN).f(kInf).op(kLineWidth).f(-1.0f).op(kLineWidth).f(kNaN);
+    burst(s, GL_LINE_LOOP, 7, 0x00, 0, 1.0f);  // NaN width draws 1 pixel wide (regression: undefined conversion)
+    s.op(kPointSize).f(kNaN);
+    burst(s, GL_POINTS, 7, 0x00, 0, 1.0f);     // NaN size: 1 pixel
+    s.op(kLineStipple).i(kIntMin).u16(0xa5a5).op(kPointSize).f(kInf);
     s.op(kHint).e(kHintTargets, GL_FOG_HINT).e(kHintModes, GL_NICEST);
     s.op(kDepthFunc).e(kCompareFuncs, GL_GEQUAL).op(kDepthMask).u8(2).op(kClearDepth).f(kNaN);
     s.op(kClearColor).f(kInf).f(-kInf).f(kNaN).f(2.0f).op(kClearStencil).i(kIntMin);
