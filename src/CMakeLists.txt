@@ -7,11 +7,13 @@ add_library(fixedgl SHARED
   core/engine.cpp
   core/engine_arrays.cpp
   core/engine_light.cpp
+  core/engine_lists.cpp
   core/engine_pixels.cpp
   core/engine_query.cpp
   core/engine_state.cpp
   clip/clipper.cpp
   fragment/blend.cpp
+  lists/display_list.cpp
   lighting/host_features.cpp
   lighting/lighting.cpp
   lighting/lighting_fma.cpp

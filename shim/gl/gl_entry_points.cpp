@@ -9,33 +9,10 @@
 #include "core/engine.hpp"
 #include "core/query_convert.hpp"
 #include "gl_convert.hpp"
+#include "gl_current.hpp"
 
 using fgl::Engine;
 using namespace fgl::shim;
-
-namespace {
-
-Engine* current(const char* name) {
-  Engine* e = fgl::currentEngine();
-  if (!e) {
-    static bool warned = false;
-    if (!warned) {
-      std::fprintf(stderr, "fixedgl: %s called with no current GL context; ignored\n", name);
-      warned = true;
-    }
-  }
-  return e;
-}
-
-}  // namespace
-
-#define FGL_CTX(name)             \
-  Engine* ctx = current(#name);   \
-  if (!ctx) return
-
-#define FGL_CTX_RET(name, value)  \
-  Engine* ctx = current(#name);   \
-  if (!ctx) return value
 
 extern "C" {
 

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cstring>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "primitive/assembly.hpp"
 #include "vertex/vertex_processor.hpp"
@@ -113,6 +116,7 @@ const DerivedState& Engine::validate() {
 // ---------------------------------------------------------------- immediate mode
 
 void Engine::begin(GLenum mode) {
+  if (compile_.active) return compileBegin(mode);
   if (inBeginEnd_) {
     recordError(GL_INVALID_OPERATION);
     return;
@@ -134,6 +138,7 @@ void Engine::begin(GLenum mode) {
 }
 
 void Engine::end() {
+  if (compile_.active) return compileEnd();
   if (!inBeginEnd_) {
     recordError(GL_INVALID_OPERATION);
     return;
@@ -169,6 +174,10 @@ void Engine::emitVertex(const float pos[4]) {
 }
 
 void Engine::vertex(float x, float y, float z, float w) {
+  if (compile_.active) {
+    const float p[4] = {x, y, z, w};
+    return compileVertex(p);
+  }
   // Outside Begin/End a vertex has no effect (the spec leaves it undefined).
   if (!inBeginEnd_) return;
   const float p[4] = {x, y, z, w};
@@ -177,6 +186,10 @@ void Engine::vertex(float x, float y, float z, float w) {
 }
 
 void Engine::color(float r, float g, float b, float a) {
+  if (compile_.active) {
+    const float v[4] = {r, g, b, a};
+    if (!compileAttribute(kListColor, v)) return;
+  }
   if (!formatHasColor_) {
     // Adding colour to the vertex format draws what was buffered without it first.
     if (!inBeginEnd_ && !prims_.empty()) flushVerticesKeepFormat();
@@ -186,15 +199,39 @@ void Engine::color(float r, float g, float b, float a) {
   if (!inBeginEnd_) updateColorMaterialFromCurrent();
 }
 
-void Engine::secondaryColor(float r, float g, float b) { st_.current.secondaryColor = {r, g, b, 1.0f}; }
+void Engine::secondaryColor(float r, float g, float b) {
+  const float v[4] = {r, g, b, 1.0f};
+  if (compile_.active && !compileAttribute(kListSecondaryColor, v)) return;
+  st_.current.secondaryColor = {r, g, b, 1.0f};
+}
 
-void Engine::normal(float x, float y, float z) { st_.current.normal = {x, y, z}; }
+void Engine::normal(float x, float y, float z) {
+  const float v[4] = {x, y, z, 0.0f};
+  if (compile_.active && !compileAttribute(kListNormal, v)) return;
+  st_.current.normal = {x, y, z};
+}
 
-void Engine::texCoord(float s, float t, float r, float q) { st_.current.texCoord = {s, t, r, q}; }
+void Engine::texCoord(float s, float t, float r, float q) {
+  const float v[4] = {s, t, r, q};
+  if (compile_.active && !compileAttribute(kListTexCoord, v)) return;
+  st_.current.texCoord = {s, t, r, q};
+}
 
-void Engine::edgeFlag(bool flag) { st_.current.edgeFlag = flag; }
+void Engine::edgeFlag(bool flag) {
+  const float v[4] = {flag ? 1.0f : 0.0f, 0, 0, 0};
+  if (compile_.active && !compileAttribute(kListEdgeFlag, v)) return;
+  st_.current.edgeFlag = flag;
+}
 
 void Engine::rect(float x1, float y1, float x2, float y2) {
+  if (compile_.active) {
+    // Compiled as a GL_QUADS block (immediate mode draws a GL_POLYGON).
+    if (compile_.inBeginEnd) return compileError(GL_INVALID_OPERATION);
+    compileBegin(GL_QUADS);
+    const float corners[4][4] = {{x1, y1, 0, 1}, {x2, y1, 0, 1}, {x2, y2, 0, 1}, {x1, y2, 0, 1}};
+    for (const auto& c : corners) compileVertex(c);
+    return compileEnd();
+  }
   if (rejectInsideBeginEnd()) return;
   begin(GL_POLYGON);
   vertex(x1, y1, 0, 1);
@@ -252,9 +289,43 @@ BatchInputs Engine::batchInputs() const {
   return in;
 }
 
+namespace {
+// The reference runs its whole draw (vertex program, clipping, setup, rasterisation) with
+// denormals flushed to zero (draw_vbo and the rasteriser threads set MXCSR FTZ|DAZ), while its
+// CPU-side state derivation runs with the caller's MXCSR. Default mode does the same around
+// vertex processing and primitive assembly, so a denormal intermediate (e.g. the squared length
+// of a 1e-20 normal under GL_NORMALIZE) becomes 0 exactly as there; spec and exact mode keep
+// IEEE denormals.
+class ReferenceFpState {
+ public:
+  explicit ReferenceFpState(Mode mode) {
+#if defined(__SSE__)
+    if (mode != Mode::Reference) return;
+    saved_ = _mm_getcsr();
+    active_ = true;
+    _mm_setcsr(saved_ | _MM_FLUSH_ZERO_ON | 0x0040u /* DAZ */);
+#else
+    (void)mode;
+#endif
+  }
+  ~ReferenceFpState() {
+#if defined(__SSE__)
+    if (active_) _mm_setcsr(saved_);
+#endif
+  }
+  ReferenceFpState(const ReferenceFpState&) = delete;
+  ReferenceFpState& operator=(const ReferenceFpState&) = delete;
+
+ private:
+  unsigned saved_ = 0;
+  bool active_ = false;
+};
+}  // namespace
+
 void Engine::processPendingVertices() {
   if (processedCount_ >= batch_.size()) return;
   const DerivedState& d = validate();
+  const ReferenceFpState fp(mode_);
   processed_.resize(batch_.size());
   const int count = static_cast<int>(batch_.size() - processedCount_);
   if (mode_ == Mode::Exact)
@@ -272,6 +343,7 @@ void Engine::drawBatch() {
   if (d.drawsNothing) return;
   lineStipple_.pattern = st_.raster.lineStipplePattern;
   lineStipple_.factor = st_.raster.lineStippleFactor;
+  const ReferenceFpState fp(mode_);
   PrimitiveAssembler assembler(d, fb_, lineStipple_, batchInputs().constantColors(d));
   for (const Prim& p : prims_) assembler.draw(p.mode, processed_.data() + p.start, p.count, p.indexed);
 }

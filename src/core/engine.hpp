@@ -5,12 +5,14 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "core/derived_state.hpp"
 #include "fixedgl/context.hpp"
 #include "framebuffer/framebuffer.hpp"
+#include "lists/display_list.hpp"
 #include "state/gl_state.hpp"
 #include "vertex/vertex_processor.hpp"
 #include "vertex/vertex_types.hpp"
@@ -128,6 +130,27 @@ class Engine {
   void getDoublev(GLenum pname, GLdouble* out);
   const GLubyte* getString(GLenum name);
 
+  // --- display lists (engine_lists.cpp) ---
+  void newList(GLuint list, GLenum mode);
+  void endList();
+  void callList(GLuint list);
+  void callLists(GLsizei n, GLenum type, const void* lists);
+  void listBase(GLuint base);
+  GLuint genLists(GLsizei range);
+  void deleteLists(GLuint list, GLsizei range);
+  GLboolean isList(GLuint list);
+  GLuint compilingListName() const { return compile_.active ? compile_.name : 0; }
+  GLenum compilingListMode() const {
+    return compile_.active ? (compile_.execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE) : 0;
+  }
+  GLuint listBaseValue() const { return listBase_; }
+  // While a list is compiled: stores `command` and tells whether the caller
+  // must also execute now (GL_COMPILE_AND_EXECUTE). A command that is not valid
+  // inside glBegin/glEnd, compiled inside one, becomes the list's error.
+  bool recordCompiled(ListCommand command, bool validInsideBeginEnd = false);
+  void executeListNode(const ListVertexNode& node);
+  void setAttribute(uint8_t attrib, const float* values);
+
   // Draws any buffered primitives (the reference's FLUSH_VERTICES). Every state
   // change calls it first, so buffered vertices always see the state they were
   // specified under.
@@ -156,6 +179,33 @@ class Engine {
   void flushVerticesKeepFormat();
   void updateColorMaterialFromCurrent();
 
+  // The list being compiled (glNewList .. glEndList).
+  struct ListCompiler {
+    bool active = false;
+    bool execute = false;  // GL_COMPILE_AND_EXECUTE
+    GLuint name = 0;
+    std::shared_ptr<DisplayList> list;
+    ListVertexNode node;        // vertices since the last compiled command
+    bool inBeginEnd = false;    // between a compiled glBegin and glEnd
+    bool opcodeBeginEnd = false;  // the block was cut: its rest is compiled as commands
+    RawVertex current{};        // attribute values compiled vertices take
+    // Material values already compiled (the reference skips repeats).
+    std::array<bool, 12> materialKnown{};
+    std::array<std::array<float, 4>, 12> material{};
+  };
+  void compileError(GLenum error);
+  void compileBegin(GLenum mode);
+  void compileEnd();
+  void compileVertex(const float pos[4]);
+  bool compileAttribute(uint8_t attrib, const float* values);
+  bool compileMaterial(GLenum face, GLenum pname, const float* params, bool vectorCall);
+  void storeListAttribute(uint8_t attrib, const float* values);
+  void closeListNode();
+  void compileArrayDraw(GLenum mode, GLsizei count, const std::function<int64_t(GLsizei)>& element,
+                        bool typeValid = true);
+  void executeList(GLuint name);
+  void loopbackListNode(const ListVertexNode& node);
+
   ContextOptions options_;
   Mode mode_;
   bool specialisedKernels_ = true;
@@ -178,6 +228,11 @@ class Engine {
   bool batchFromArrays_ = false;  // the batch came from glDrawArrays/glDrawElements
   BatchInputs batchInputs() const;
 
+  DisplayListStore lists_;
+  ListCompiler compile_;
+  GLuint listBase_ = 0;
+  int listDepth_ = 0;
+
   DerivedState derived_;
   bool derivedValid_ = false;
   std::vector<ProcessedVertex> processed_;
@@ -191,3 +246,11 @@ Engine* currentEngine();
 void setCurrentEngine(Engine* engine);
 
 }  // namespace fgl
+
+// First statement of a command that display lists compile: while a list is
+// being compiled, the call is stored with copies of its (by-value) arguments
+// and, unless the list is GL_COMPILE_AND_EXECUTE, not executed now.
+#define FGL_COMPILED(...)                                                                  \
+  do {                                                                                     \
+    if (compile_.active && !recordCompiled([=](::fgl::Engine& e_) { e_.__VA_ARGS__; })) return; \
+  } while (0)

@@ -249,6 +249,10 @@ bool Engine::validateDrawMode(GLenum mode) {
 }
 
 void Engine::drawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (compile_.active) {
+    if (first < 0) return compileArrayDraw(mode, count < 0 ? count : 0, [](GLsizei) { return int64_t(0); });
+    return compileArrayDraw(mode, count, [first](GLsizei i) { return int64_t(first) + i; });
+  }
   if (!validateDrawMode(mode)) return;
   if (count < 0) {
     recordError(GL_INVALID_VALUE);
@@ -272,6 +276,17 @@ void Engine::drawArrays(GLenum mode, GLint first, GLsizei count) {
 }
 
 void Engine::drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (compile_.active) {
+    // (The reference checks the type after mode and count, and reports GL_INVALID_VALUE.)
+    const bool typeValid = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+    const auto* ip = static_cast<const uint8_t*>(indices);
+    if (!ip) return compileArrayDraw(mode, count < 0 ? count : 0, [](GLsizei) { return int64_t(0); }, typeValid);
+    return compileArrayDraw(mode, count, [ip, type](GLsizei i) -> int64_t {
+      if (type == GL_UNSIGNED_BYTE) return ip[i];
+      if (type == GL_UNSIGNED_SHORT) return load<uint16_t>(ip + 2 * i);
+      return load<uint32_t>(ip + 4 * i);
+    }, typeValid);
+  }
   if (!validateDrawMode(mode)) return;
   if (count < 0) {
     recordError(GL_INVALID_VALUE);

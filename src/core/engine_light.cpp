@@ -1,4 +1,6 @@
 // Lighting state: glLight, glLightModel, glMaterial, glColorMaterial and their queries.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -22,6 +24,12 @@ int paramCount(GLenum pname) {
 }  // namespace
 
 void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall) {
+  if (compile_.active && p) {
+    std::array<float, 4> copy{};
+    std::copy_n(p, vectorCall ? paramCount(pname) : 1, copy.begin());
+    if (!recordCompiled([lightId, pname, copy, vectorCall](Engine& e) { e.light(lightId, pname, copy.data(), vectorCall); }))
+      return;
+  }
   if (rejectInsideBeginEnd()) return;
   if (lightId < GL_LIGHT0 || lightId >= GL_LIGHT0 + kMaxLights) {
     recordError(GL_INVALID_ENUM);
@@ -98,6 +106,11 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
 }
 
 void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
+  if (compile_.active && p) {
+    std::array<float, 4> copy{};
+    std::copy_n(p, vectorCall ? paramCount(pname) : 1, copy.begin());
+    if (!recordCompiled([pname, copy, vectorCall](Engine& e) { e.lightModel(pname, copy.data(), vectorCall); })) return;
+  }
   if (rejectInsideBeginEnd()) return;
   if (!p) return;
   LightingState& ls = st_.lighting;
@@ -136,6 +149,7 @@ void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
 }
 
 void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall) {
+  if (compile_.active && !compileMaterial(face, pname, p, vectorCall)) return;
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
     recordError(GL_INVALID_ENUM);
     return;
@@ -193,6 +207,7 @@ void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall
 }
 
 void Engine::colorMaterial(GLenum face, GLenum mode) {
+  FGL_COMPILED(colorMaterial(face, mode));
   if (rejectInsideBeginEnd()) return;
   if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
       (mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR && mode != GL_EMISSION &&

@@ -98,6 +98,7 @@ void swapBytes(uint8_t* p, int size) {
 }  // namespace
 
 void Engine::clear(GLbitfield mask) {
+  FGL_COMPILED(clear(mask));
   if (rejectInsideBeginEnd()) return;
   if (mask & ~(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) {
     recordError(GL_INVALID_VALUE);

@@ -242,10 +242,24 @@ using queryconv::roundToInt;
 
 }  // namespace
 
+namespace {
+
+// State kept by the engine itself rather than in GLState (display lists, attribute stacks).
+bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
+  switch (pname) {
+    case GL_LIST_INDEX: out.set(Kind::Int, {double(static_cast<int32_t>(e.compilingListName()))}); return true;
+    case GL_LIST_MODE: out.set(Kind::Enum, {double(e.compilingListMode())}); return true;
+    case GL_LIST_BASE: out.set(Kind::Int, {double(static_cast<int32_t>(e.listBaseValue()))}); return true;  // an int there too
+    default: return queryState(st, fb, pname, out);
+  }
+}
+
+}  // namespace
+
 void Engine::getBooleanv(GLenum pname, GLboolean* out) {
   if (rejectInsideBeginEnd() || !out) return;
   Values v;
-  if (!queryState(st_, fb_, pname, v)) {
+  if (!queryAll(*this, st_, fb_, pname, v)) {
     recordError(GL_INVALID_ENUM);
     return;
   }
@@ -255,7 +269,7 @@ void Engine::getBooleanv(GLenum pname, GLboolean* out) {
 void Engine::getIntegerv(GLenum pname, GLint* out) {
   if (rejectInsideBeginEnd() || !out) return;
   Values v;
-  if (!queryState(st_, fb_, pname, v)) {
+  if (!queryAll(*this, st_, fb_, pname, v)) {
     recordError(GL_INVALID_ENUM);
     return;
   }
@@ -274,7 +288,7 @@ void Engine::getIntegerv(GLenum pname, GLint* out) {
 void Engine::getFloatv(GLenum pname, GLfloat* out) {
   if (rejectInsideBeginEnd() || !out) return;
   Values v;
-  if (!queryState(st_, fb_, pname, v)) {
+  if (!queryAll(*this, st_, fb_, pname, v)) {
     recordError(GL_INVALID_ENUM);
     return;
   }
@@ -284,7 +298,7 @@ void Engine::getFloatv(GLenum pname, GLfloat* out) {
 void Engine::getDoublev(GLenum pname, GLdouble* out) {
   if (rejectInsideBeginEnd() || !out) return;
   Values v;
-  if (!queryState(st_, fb_, pname, v)) {
+  if (!queryAll(*this, st_, fb_, pname, v)) {
     recordError(GL_INVALID_ENUM);
     return;
   }

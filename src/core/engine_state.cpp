@@ -1,6 +1,7 @@
 // Engine state setters: argument validation with the spec's errors, then the
 // state change (after flushing buffered vertices).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -38,6 +39,7 @@ bool isBlendDst(GLenum f) { return isBlendSrc(f); }
 // ---------------------------------------------------------------- enables
 
 void Engine::setEnabled(GLenum cap, bool on) {
+  FGL_COMPILED(setEnabled(cap, on));
   if (rejectInsideBeginEnd()) return;
   bool* flag = nullptr;
   switch (cap) {
@@ -141,6 +143,7 @@ MatrixStack& Engine::currentStack() {
 void Engine::matrixChanged() { markDirty(); }
 
 void Engine::matrixMode(GLenum mode) {
+  FGL_COMPILED(matrixMode(mode));
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
     recordError(GL_INVALID_ENUM);
@@ -150,6 +153,7 @@ void Engine::matrixMode(GLenum mode) {
 }
 
 void Engine::loadIdentity() {
+  FGL_COMPILED(loadIdentity());
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().setIdentity();
@@ -157,6 +161,11 @@ void Engine::loadIdentity() {
 }
 
 void Engine::loadMatrix(const float m[16]) {
+  if (compile_.active && m) {
+    std::array<float, 16> copy;
+    std::copy_n(m, 16, copy.begin());
+    if (!recordCompiled([copy](Engine& e) { e.loadMatrix(copy.data()); })) return;
+  }
   if (rejectInsideBeginEnd()) return;
   if (!m) return;
   beforeStateChange();
@@ -165,6 +174,11 @@ void Engine::loadMatrix(const float m[16]) {
 }
 
 void Engine::multMatrix(const float m[16]) {
+  if (compile_.active && m) {
+    std::array<float, 16> copy;
+    std::copy_n(m, 16, copy.begin());
+    if (!recordCompiled([copy](Engine& e) { e.multMatrix(copy.data()); })) return;
+  }
   if (rejectInsideBeginEnd()) return;
   if (!m) return;
   beforeStateChange();
@@ -173,6 +187,7 @@ void Engine::multMatrix(const float m[16]) {
 }
 
 void Engine::translate(float x, float y, float z) {
+  FGL_COMPILED(translate(x, y, z));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().translate(x, y, z);
@@ -180,6 +195,7 @@ void Engine::translate(float x, float y, float z) {
 }
 
 void Engine::rotate(float angle, float x, float y, float z) {
+  FGL_COMPILED(rotate(angle, x, y, z));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().rotate(angle, x, y, z);
@@ -189,6 +205,7 @@ void Engine::rotate(float angle, float x, float y, float z) {
 }
 
 void Engine::scale(float x, float y, float z) {
+  FGL_COMPILED(scale(x, y, z));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   currentStack().top().scale(x, y, z);
@@ -196,6 +213,7 @@ void Engine::scale(float x, float y, float z) {
 }
 
 void Engine::frustum(double l, double r, double b, double t, double n, double f) {
+  FGL_COMPILED(frustum(l, r, b, t, n, f));
   if (rejectInsideBeginEnd()) return;
   // The reference converts to float before validating.
   const float fl = static_cast<float>(l), fr = static_cast<float>(r), fb = static_cast<float>(b),
@@ -210,6 +228,7 @@ void Engine::frustum(double l, double r, double b, double t, double n, double f)
 }
 
 void Engine::ortho(double l, double r, double b, double t, double n, double f) {
+  FGL_COMPILED(ortho(l, r, b, t, n, f));
   if (rejectInsideBeginEnd()) return;
   const float fl = static_cast<float>(l), fr = static_cast<float>(r), fb = static_cast<float>(b),
               ft = static_cast<float>(t), fn = static_cast<float>(n), ff = static_cast<float>(f);
@@ -223,6 +242,7 @@ void Engine::ortho(double l, double r, double b, double t, double n, double f) {
 }
 
 void Engine::pushMatrix() {
+  FGL_COMPILED(pushMatrix());
   if (rejectInsideBeginEnd()) return;
   MatrixStack& s = currentStack();
   if (static_cast<int>(s.entries.size()) >= s.maxDepth) {
@@ -237,6 +257,7 @@ void Engine::pushMatrix() {
 }
 
 void Engine::popMatrix() {
+  FGL_COMPILED(popMatrix());
   if (rejectInsideBeginEnd()) return;
   MatrixStack& s = currentStack();
   if (s.entries.size() <= 1) {
@@ -249,6 +270,7 @@ void Engine::popMatrix() {
 }
 
 void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
+  FGL_COMPILED(viewport(x, y, w, h));
   if (rejectInsideBeginEnd()) return;
   if (w < 0 || h < 0) {
     recordError(GL_INVALID_VALUE);
@@ -265,6 +287,7 @@ void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 void Engine::depthRange(double n, double f) {
+  FGL_COMPILED(depthRange(n, f));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   // The reference keeps the depth range in float.
@@ -273,6 +296,10 @@ void Engine::depthRange(double n, double f) {
 }
 
 void Engine::clipPlane(GLenum plane, const double eq[4]) {
+  if (compile_.active && eq) {
+    const std::array<double, 4> copy{eq[0], eq[1], eq[2], eq[3]};
+    if (!recordCompiled([plane, copy](Engine& e) { e.clipPlane(plane, copy.data()); })) return;
+  }
   if (rejectInsideBeginEnd()) return;
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) {
     recordError(GL_INVALID_ENUM);
@@ -304,6 +331,7 @@ void Engine::getClipPlane(GLenum plane, double eq[4]) {
 // ---------------------------------------------------------------- rasterisation
 
 void Engine::cullFace(GLenum mode) {
+  FGL_COMPILED(cullFace(mode));
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
     recordError(GL_INVALID_ENUM);
@@ -314,6 +342,7 @@ void Engine::cullFace(GLenum mode) {
 }
 
 void Engine::frontFace(GLenum mode) {
+  FGL_COMPILED(frontFace(mode));
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_CW && mode != GL_CCW) {
     recordError(GL_INVALID_ENUM);
@@ -324,6 +353,7 @@ void Engine::frontFace(GLenum mode) {
 }
 
 void Engine::polygonMode(GLenum face, GLenum mode) {
+  FGL_COMPILED(polygonMode(face, mode));
   if (rejectInsideBeginEnd()) return;
   if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
       (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
@@ -336,6 +366,7 @@ void Engine::polygonMode(GLenum face, GLenum mode) {
 }
 
 void Engine::polygonOffset(float factor, float units) {
+  FGL_COMPILED(polygonOffset(factor, units));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.raster.offsetFactor = factor;
@@ -343,6 +374,7 @@ void Engine::polygonOffset(float factor, float units) {
 }
 
 void Engine::lineWidth(float width) {
+  FGL_COMPILED(lineWidth(width));
   if (rejectInsideBeginEnd()) return;
   if (width <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
@@ -353,6 +385,7 @@ void Engine::lineWidth(float width) {
 }
 
 void Engine::lineStipple(GLint factor, GLushort pattern) {
+  FGL_COMPILED(lineStipple(factor, pattern));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.raster.lineStippleFactor = std::clamp(factor, 1, 256);
@@ -360,6 +393,7 @@ void Engine::lineStipple(GLint factor, GLushort pattern) {
 }
 
 void Engine::pointSize(float size) {
+  FGL_COMPILED(pointSize(size));
   if (rejectInsideBeginEnd()) return;
   if (size <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
@@ -370,6 +404,7 @@ void Engine::pointSize(float size) {
 }
 
 void Engine::hint(GLenum target, GLenum mode) {
+  FGL_COMPILED(hint(target, mode));
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
     recordError(GL_INVALID_ENUM);
@@ -390,6 +425,7 @@ void Engine::hint(GLenum target, GLenum mode) {
 // ---------------------------------------------------------------- fragment state
 
 void Engine::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
+  FGL_COMPILED(scissor(x, y, w, h));
   if (rejectInsideBeginEnd()) return;
   if (w < 0 || h < 0) {
     recordError(GL_INVALID_VALUE);
@@ -403,6 +439,7 @@ void Engine::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 }
 
 void Engine::depthFunc(GLenum func) {
+  FGL_COMPILED(depthFunc(func));
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -413,33 +450,39 @@ void Engine::depthFunc(GLenum func) {
 }
 
 void Engine::depthMask(bool flag) {
+  FGL_COMPILED(depthMask(flag));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.depth.writeMask = flag;
 }
 
 void Engine::clearDepth(double depth) {
+  FGL_COMPILED(clearDepth(depth));
   if (rejectInsideBeginEnd()) return;
   st_.depth.clearValue = std::clamp(depth, 0.0, 1.0);
 }
 
 void Engine::clearColor(float r, float g, float b, float a) {
+  FGL_COMPILED(clearColor(r, g, b, a));
   if (rejectInsideBeginEnd()) return;
   st_.color.clearColor = {r, g, b, a};
 }
 
 void Engine::clearStencil(GLint s) {
+  FGL_COMPILED(clearStencil(s));
   if (rejectInsideBeginEnd()) return;
   st_.stencil.clearValue = s;
 }
 
 void Engine::colorMask(bool r, bool g, bool b, bool a) {
+  FGL_COMPILED(colorMask(r, g, b, a));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.color.writeMask = {r, g, b, a};
 }
 
 void Engine::alphaFunc(GLenum func, float ref) {
+  FGL_COMPILED(alphaFunc(func, ref));
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -451,6 +494,7 @@ void Engine::alphaFunc(GLenum func, float ref) {
 }
 
 void Engine::blendFunc(GLenum src, GLenum dst) {
+  FGL_COMPILED(blendFunc(src, dst));
   if (rejectInsideBeginEnd()) return;
   if (!(isBlendSrc(src) || isConstantFactor(src)) || !(isBlendDst(dst) || isConstantFactor(dst))) {
     recordError(GL_INVALID_ENUM);
@@ -462,6 +506,7 @@ void Engine::blendFunc(GLenum src, GLenum dst) {
 }
 
 void Engine::stencilFunc(GLenum func, GLint ref, GLuint mask) {
+  FGL_COMPILED(stencilFunc(func, ref, mask));
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -474,6 +519,7 @@ void Engine::stencilFunc(GLenum func, GLint ref, GLuint mask) {
 }
 
 void Engine::stencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  FGL_COMPILED(stencilOp(fail, zfail, zpass));
   if (rejectInsideBeginEnd()) return;
   auto valid = [](GLenum op) {
     return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR || op == GL_INVERT ||
@@ -490,12 +536,14 @@ void Engine::stencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
 }
 
 void Engine::stencilMask(GLuint mask) {
+  FGL_COMPILED(stencilMask(mask));
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.stencil.writeMask = mask;
 }
 
 void Engine::shadeModel(GLenum mode) {
+  FGL_COMPILED(shadeModel(mode));
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) {
     recordError(GL_INVALID_ENUM);

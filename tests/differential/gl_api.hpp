@@ -125,7 +125,19 @@
   X(void, glStencilOp, GLenum, GLenum, GLenum)                                           \
   X(void, glStencilMask, GLuint)                                                         \
   X(void, glClearStencil, GLint)                                                         \
-  X(void, glFlush)
+  X(void, glFlush)                                                                       \
+  X(void, glNewList, GLuint, GLenum)                                                     \
+  X(void, glEndList)                                                                     \
+  X(void, glCallList, GLuint)                                                            \
+  X(void, glCallLists, GLsizei, GLenum, const GLvoid*)                                   \
+  X(void, glListBase, GLuint)                                                            \
+  X(GLuint, glGenLists, GLsizei)                                                         \
+  X(void, glDeleteLists, GLuint, GLsizei)                                                \
+  X(GLboolean, glIsList, GLuint)                                                         \
+  X(void, glPushAttrib, GLbitfield)                                                      \
+  X(void, glPopAttrib)                                                                   \
+  X(void, glPushClientAttrib, GLbitfield)                                                \
+  X(void, glPopClientAttrib)
 
 namespace fgl::diff {
 

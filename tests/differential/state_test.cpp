@@ -508,7 +508,7 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
       "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)", "ATTRIB_STACK_DEPTH", "CURRENT_INDEX", "CURRENT_RASTER",
-      "FEEDBACK", "GL_FOG", "INDEX_", "LIST_", "LOGIC_OP_MODE", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
+      "FEEDBACK", "GL_FOG", "INDEX_", "LOGIC_OP_MODE", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
       "TEXTURE", "MAX_EVAL_ORDER", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
       "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
   for (const char* p : kPending)
