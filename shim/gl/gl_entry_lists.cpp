@@ -17,4 +17,9 @@ GLAPI GLuint GLAPIENTRY glGenLists(GLsizei range) { FGL_CTX_RET(glGenLists, 0); 
 GLAPI void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) { FGL_CTX(glDeleteLists); ctx->deleteLists(list, range); }
 GLAPI GLboolean GLAPIENTRY glIsList(GLuint list) { FGL_CTX_RET(glIsList, GL_FALSE); return ctx->isList(list); }
 
+GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask) { FGL_CTX(glPushAttrib); ctx->pushAttrib(mask); }
+GLAPI void GLAPIENTRY glPopAttrib(void) { FGL_CTX(glPopAttrib); ctx->popAttrib(); }
+GLAPI void GLAPIENTRY glPushClientAttrib(GLbitfield mask) { FGL_CTX(glPushClientAttrib); ctx->pushClientAttrib(mask); }
+GLAPI void GLAPIENTRY glPopClientAttrib(void) { FGL_CTX(glPopClientAttrib); ctx->popClientAttrib(); }
+
 }  // extern "C"

@@ -195,31 +195,37 @@ void Engine::color(float r, float g, float b, float a) {
     if (!inBeginEnd_ && !prims_.empty()) flushVerticesKeepFormat();
     formatHasColor_ = true;
   }
-  st_.current.color = {r, g, b, a};
+  const Vec4 c{r, g, b, a};
+  if (std::memcmp(&c, &st_.current.color, sizeof(c)) != 0) touchAttribGroups(GL_CURRENT_BIT);
+  st_.current.color = c;
   if (!inBeginEnd_) updateColorMaterialFromCurrent();
 }
 
 void Engine::secondaryColor(float r, float g, float b) {
   const float v[4] = {r, g, b, 1.0f};
   if (compile_.active && !compileAttribute(kListSecondaryColor, v)) return;
+  touchAttribGroups(GL_CURRENT_BIT);
   st_.current.secondaryColor = {r, g, b, 1.0f};
 }
 
 void Engine::normal(float x, float y, float z) {
   const float v[4] = {x, y, z, 0.0f};
   if (compile_.active && !compileAttribute(kListNormal, v)) return;
+  touchAttribGroups(GL_CURRENT_BIT);
   st_.current.normal = {x, y, z};
 }
 
 void Engine::texCoord(float s, float t, float r, float q) {
   const float v[4] = {s, t, r, q};
   if (compile_.active && !compileAttribute(kListTexCoord, v)) return;
+  touchAttribGroups(GL_CURRENT_BIT);
   st_.current.texCoord = {s, t, r, q};
 }
 
 void Engine::edgeFlag(bool flag) {
   const float v[4] = {flag ? 1.0f : 0.0f, 0, 0, 0};
   if (compile_.active && !compileAttribute(kListEdgeFlag, v)) return;
+  touchAttribGroups(GL_CURRENT_BIT);
   st_.current.edgeFlag = flag;
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/derived_state.hpp"
@@ -130,6 +131,14 @@ class Engine {
   void getDoublev(GLenum pname, GLdouble* out);
   const GLubyte* getString(GLenum name);
 
+  // --- attribute stacks (engine_attrib.cpp) ---
+  void pushAttrib(GLbitfield mask);
+  void popAttrib();
+  void pushClientAttrib(GLbitfield mask);
+  void popClientAttrib();
+  int attribStackDepth() const { return static_cast<int>(attribStack_.size()); }
+  int clientAttribStackDepth() const { return static_cast<int>(clientAttribStack_.size()); }
+
   // --- display lists (engine_lists.cpp) ---
   void newList(GLuint list, GLenum mode);
   void endList();
@@ -164,6 +173,24 @@ class Engine {
   };
 
   void markDirty() { derivedValid_ = false; }
+  // The reference restores at glPopAttrib only the groups changed since the
+  // matching glPushAttrib (and forgets changes made under an inner push that
+  // did not save them); setters record the groups they change here.
+  void touchAttribGroups(GLbitfield groups) { popAttribState_ |= groups; }
+  static GLbitfield attribGroupsOfCap(GLenum cap);
+  // Marks `groups` changed if `state` differs at the end of the scope (the
+  // reference does not count a setter that leaves its value as it was).
+  template <class T>
+  struct TouchIfChanged {
+    Engine& engine;
+    GLbitfield groups;
+    const T& state;
+    const T before;
+    TouchIfChanged(Engine& e, GLbitfield g, const T& s) : engine(e), groups(g), state(s), before(s) {}
+    ~TouchIfChanged() {
+      if (!(state == before)) engine.touchAttribGroups(groups);
+    }
+  };
   void beforeStateChange() {
     flushVertices();
     markDirty();
@@ -228,6 +255,22 @@ class Engine {
   bool batchFromArrays_ = false;  // the batch came from glDrawArrays/glDrawElements
   BatchInputs batchInputs() const;
 
+  struct AttribEntry {
+    GLbitfield mask = 0;
+    GLState state;
+    GLuint listBase = 0;
+    std::vector<bool> enables;  // the enable group, in its restore order
+    GLbitfield outerPopAttribState = 0;
+  };
+  struct ClientAttribEntry {
+    GLbitfield mask = 0;
+    PixelStoreModes pack, unpack;
+    ClientArrays arrays;
+  };
+  std::vector<AttribEntry> attribStack_;
+  GLbitfield popAttribState_ = 0;
+  std::vector<ClientAttribEntry> clientAttribStack_;
+
   DisplayListStore lists_;
   ListCompiler compile_;
   GLuint listBase_ = 0;
@@ -250,6 +293,11 @@ void setCurrentEngine(Engine* engine);
 // First statement of a command that display lists compile: while a list is
 // being compiled, the call is stored with copies of its (by-value) arguments
 // and, unless the list is GL_COMPILE_AND_EXECUTE, not executed now.
+// Records the attribute group `groups` as changed when `member` (the part of the
+// state it covers) is different at the end of the enclosing setter.
+#define FGL_TOUCH(member, groups) \
+  TouchIfChanged<std::decay_t<decltype(member)>> touch_ { *this, groups, member }
+
 #define FGL_COMPILED(...)                                                                  \
   do {                                                                                     \
     if (compile_.active && !recordCompiled([=](::fgl::Engine& e_) { e_.__VA_ARGS__; })) return; \

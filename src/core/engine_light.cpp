@@ -30,6 +30,7 @@ void Engine::light(GLenum lightId, GLenum pname, const float* p, bool vectorCall
     if (!recordCompiled([lightId, pname, copy, vectorCall](Engine& e) { e.light(lightId, pname, copy.data(), vectorCall); }))
       return;
   }
+  FGL_TOUCH(st_.lighting, GL_LIGHTING_BIT);
   if (rejectInsideBeginEnd()) return;
   if (lightId < GL_LIGHT0 || lightId >= GL_LIGHT0 + kMaxLights) {
     recordError(GL_INVALID_ENUM);
@@ -111,6 +112,7 @@ void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
     std::copy_n(p, vectorCall ? paramCount(pname) : 1, copy.begin());
     if (!recordCompiled([pname, copy, vectorCall](Engine& e) { e.lightModel(pname, copy.data(), vectorCall); })) return;
   }
+  FGL_TOUCH(st_.lighting, GL_LIGHTING_BIT);
   if (rejectInsideBeginEnd()) return;
   if (!p) return;
   LightingState& ls = st_.lighting;
@@ -150,6 +152,7 @@ void Engine::lightModel(GLenum pname, const float* p, bool vectorCall) {
 
 void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall) {
   if (compile_.active && !compileMaterial(face, pname, p, vectorCall)) return;
+  FGL_TOUCH(st_.lighting, GL_LIGHTING_BIT);
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
     recordError(GL_INVALID_ENUM);
     return;
@@ -208,6 +211,7 @@ void Engine::material(GLenum face, GLenum pname, const float* p, bool vectorCall
 
 void Engine::colorMaterial(GLenum face, GLenum mode) {
   FGL_COMPILED(colorMaterial(face, mode));
+  FGL_TOUCH(st_.lighting, GL_LIGHTING_BIT);
   if (rejectInsideBeginEnd()) return;
   if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
       (mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR && mode != GL_EMISSION &&
@@ -215,6 +219,9 @@ void Engine::colorMaterial(GLenum face, GLenum mode) {
     recordError(GL_INVALID_ENUM);
     return;
   }
+  // The reference ignores a call that repeats the current face and mode (the
+  // material is then not re-copied from the current colour).
+  if (face == st_.lighting.colorMaterialFace && mode == st_.lighting.colorMaterialMode) return;
   beforeStateChange();
   st_.lighting.colorMaterialFace = face;
   st_.lighting.colorMaterialMode = mode;

@@ -52,6 +52,7 @@ GLboolean Engine::isList(GLuint list) {
 
 void Engine::listBase(GLuint base) {
   FGL_COMPILED(listBase(base));
+  touchAttribGroups(GL_LIST_BIT);
   if (rejectInsideBeginEnd()) return;
   listBase_ = base;
 }
@@ -325,6 +326,7 @@ void Engine::executeListNode(const ListVertexNode& node) {
     formatHasPosition_ = formatHasColor_ = false;
   }
   if (node.updatesCurrent && !node.vertices.empty()) {
+    if (node.attribs) touchAttribGroups(GL_CURRENT_BIT);
     const RawVertex& v = node.lastVertex;
     const uint8_t a = node.attribs;
     if (a & kListColor) st_.current.color = {v.color[0], v.color[1], v.color[2], v.color[3]};

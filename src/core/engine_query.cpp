@@ -250,6 +250,8 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     case GL_LIST_INDEX: out.set(Kind::Int, {double(static_cast<int32_t>(e.compilingListName()))}); return true;
     case GL_LIST_MODE: out.set(Kind::Enum, {double(e.compilingListMode())}); return true;
     case GL_LIST_BASE: out.set(Kind::Int, {double(static_cast<int32_t>(e.listBaseValue()))}); return true;  // an int there too
+    case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;
     default: return queryState(st, fb, pname, out);
   }
 }

@@ -67,6 +67,7 @@ void Engine::setEnabled(GLenum cap, bool on) {
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + kMaxClipPlanes) {
     beforeStateChange();
     const uint32_t bit = 1u << (cap - GL_CLIP_PLANE0);
+    if (((st_.transform.clipPlanesEnabled & bit) != 0) != on) touchAttribGroups(attribGroupsOfCap(cap));
     st_.transform.clipPlanesEnabled = on ? (st_.transform.clipPlanesEnabled | bit) : (st_.transform.clipPlanesEnabled & ~bit);
     return;
   }
@@ -83,11 +84,13 @@ void Engine::setEnabled(GLenum cap, bool on) {
       return;
     }
     beforeStateChange();
+    if (st_.trackedCaps.enabled[static_cast<size_t>(tracked)] != on) touchAttribGroups(attribGroupsOfCap(cap));
     st_.trackedCaps.enabled[static_cast<size_t>(tracked)] = on;
     return;
   }
   if (*flag == on) return;
   beforeStateChange();
+  touchAttribGroups(attribGroupsOfCap(cap));
   *flag = on;
   if (cap == GL_COLOR_MATERIAL && on) updateColorMaterialFromCurrent();
 }
@@ -144,6 +147,7 @@ void Engine::matrixChanged() { markDirty(); }
 
 void Engine::matrixMode(GLenum mode) {
   FGL_COMPILED(matrixMode(mode));
+  FGL_TOUCH(st_.transform.matrixMode, GL_TRANSFORM_BIT);
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
     recordError(GL_INVALID_ENUM);
@@ -271,6 +275,7 @@ void Engine::popMatrix() {
 
 void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
   FGL_COMPILED(viewport(x, y, w, h));
+  FGL_TOUCH(st_.viewport, GL_VIEWPORT_BIT);
   if (rejectInsideBeginEnd()) return;
   if (w < 0 || h < 0) {
     recordError(GL_INVALID_VALUE);
@@ -288,6 +293,7 @@ void Engine::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
 
 void Engine::depthRange(double n, double f) {
   FGL_COMPILED(depthRange(n, f));
+  FGL_TOUCH(st_.viewport, GL_VIEWPORT_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   // The reference keeps the depth range in float.
@@ -300,6 +306,7 @@ void Engine::clipPlane(GLenum plane, const double eq[4]) {
     const std::array<double, 4> copy{eq[0], eq[1], eq[2], eq[3]};
     if (!recordCompiled([plane, copy](Engine& e) { e.clipPlane(plane, copy.data()); })) return;
   }
+  FGL_TOUCH(st_.transform.eyeClipPlanes, GL_TRANSFORM_BIT);
   if (rejectInsideBeginEnd()) return;
   if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + kMaxClipPlanes) {
     recordError(GL_INVALID_ENUM);
@@ -332,6 +339,7 @@ void Engine::getClipPlane(GLenum plane, double eq[4]) {
 
 void Engine::cullFace(GLenum mode) {
   FGL_COMPILED(cullFace(mode));
+  FGL_TOUCH(st_.raster, GL_POLYGON_BIT);
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
     recordError(GL_INVALID_ENUM);
@@ -343,6 +351,7 @@ void Engine::cullFace(GLenum mode) {
 
 void Engine::frontFace(GLenum mode) {
   FGL_COMPILED(frontFace(mode));
+  FGL_TOUCH(st_.raster, GL_POLYGON_BIT);
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_CW && mode != GL_CCW) {
     recordError(GL_INVALID_ENUM);
@@ -354,6 +363,7 @@ void Engine::frontFace(GLenum mode) {
 
 void Engine::polygonMode(GLenum face, GLenum mode) {
   FGL_COMPILED(polygonMode(face, mode));
+  FGL_TOUCH(st_.raster, GL_POLYGON_BIT);
   if (rejectInsideBeginEnd()) return;
   if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
       (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
@@ -367,6 +377,7 @@ void Engine::polygonMode(GLenum face, GLenum mode) {
 
 void Engine::polygonOffset(float factor, float units) {
   FGL_COMPILED(polygonOffset(factor, units));
+  FGL_TOUCH(st_.raster, GL_POLYGON_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.raster.offsetFactor = factor;
@@ -375,6 +386,7 @@ void Engine::polygonOffset(float factor, float units) {
 
 void Engine::lineWidth(float width) {
   FGL_COMPILED(lineWidth(width));
+  FGL_TOUCH(st_.raster, GL_LINE_BIT);
   if (rejectInsideBeginEnd()) return;
   if (width <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
@@ -386,6 +398,7 @@ void Engine::lineWidth(float width) {
 
 void Engine::lineStipple(GLint factor, GLushort pattern) {
   FGL_COMPILED(lineStipple(factor, pattern));
+  FGL_TOUCH(st_.raster, GL_LINE_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.raster.lineStippleFactor = std::clamp(factor, 1, 256);
@@ -394,6 +407,7 @@ void Engine::lineStipple(GLint factor, GLushort pattern) {
 
 void Engine::pointSize(float size) {
   FGL_COMPILED(pointSize(size));
+  FGL_TOUCH(st_.raster, GL_POINT_BIT);
   if (rejectInsideBeginEnd()) return;
   if (size <= 0.0f) {  // NaN passes, as in the reference
     recordError(GL_INVALID_VALUE);
@@ -405,6 +419,7 @@ void Engine::pointSize(float size) {
 
 void Engine::hint(GLenum target, GLenum mode) {
   FGL_COMPILED(hint(target, mode));
+  FGL_TOUCH(st_.hints, GL_HINT_BIT);
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
     recordError(GL_INVALID_ENUM);
@@ -426,6 +441,7 @@ void Engine::hint(GLenum target, GLenum mode) {
 
 void Engine::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
   FGL_COMPILED(scissor(x, y, w, h));
+  FGL_TOUCH(st_.scissor, GL_SCISSOR_BIT);
   if (rejectInsideBeginEnd()) return;
   if (w < 0 || h < 0) {
     recordError(GL_INVALID_VALUE);
@@ -440,6 +456,7 @@ void Engine::scissor(GLint x, GLint y, GLsizei w, GLsizei h) {
 
 void Engine::depthFunc(GLenum func) {
   FGL_COMPILED(depthFunc(func));
+  FGL_TOUCH(st_.depth, GL_DEPTH_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -451,6 +468,7 @@ void Engine::depthFunc(GLenum func) {
 
 void Engine::depthMask(bool flag) {
   FGL_COMPILED(depthMask(flag));
+  FGL_TOUCH(st_.depth, GL_DEPTH_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.depth.writeMask = flag;
@@ -458,24 +476,28 @@ void Engine::depthMask(bool flag) {
 
 void Engine::clearDepth(double depth) {
   FGL_COMPILED(clearDepth(depth));
+  FGL_TOUCH(st_.depth, GL_DEPTH_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   st_.depth.clearValue = std::clamp(depth, 0.0, 1.0);
 }
 
 void Engine::clearColor(float r, float g, float b, float a) {
   FGL_COMPILED(clearColor(r, g, b, a));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   st_.color.clearColor = {r, g, b, a};
 }
 
 void Engine::clearStencil(GLint s) {
   FGL_COMPILED(clearStencil(s));
+  FGL_TOUCH(st_.stencil, GL_STENCIL_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   st_.stencil.clearValue = s;
 }
 
 void Engine::colorMask(bool r, bool g, bool b, bool a) {
   FGL_COMPILED(colorMask(r, g, b, a));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.color.writeMask = {r, g, b, a};
@@ -483,6 +505,7 @@ void Engine::colorMask(bool r, bool g, bool b, bool a) {
 
 void Engine::alphaFunc(GLenum func, float ref) {
   FGL_COMPILED(alphaFunc(func, ref));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -495,6 +518,7 @@ void Engine::alphaFunc(GLenum func, float ref) {
 
 void Engine::blendFunc(GLenum src, GLenum dst) {
   FGL_COMPILED(blendFunc(src, dst));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   if (!(isBlendSrc(src) || isConstantFactor(src)) || !(isBlendDst(dst) || isConstantFactor(dst))) {
     recordError(GL_INVALID_ENUM);
@@ -507,6 +531,7 @@ void Engine::blendFunc(GLenum src, GLenum dst) {
 
 void Engine::stencilFunc(GLenum func, GLint ref, GLuint mask) {
   FGL_COMPILED(stencilFunc(func, ref, mask));
+  FGL_TOUCH(st_.stencil, GL_STENCIL_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   if (!isCompareFunc(func)) {
     recordError(GL_INVALID_ENUM);
@@ -520,6 +545,7 @@ void Engine::stencilFunc(GLenum func, GLint ref, GLuint mask) {
 
 void Engine::stencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
   FGL_COMPILED(stencilOp(fail, zfail, zpass));
+  FGL_TOUCH(st_.stencil, GL_STENCIL_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   auto valid = [](GLenum op) {
     return op == GL_KEEP || op == GL_ZERO || op == GL_REPLACE || op == GL_INCR || op == GL_DECR || op == GL_INVERT ||
@@ -537,6 +563,7 @@ void Engine::stencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
 
 void Engine::stencilMask(GLuint mask) {
   FGL_COMPILED(stencilMask(mask));
+  FGL_TOUCH(st_.stencil, GL_STENCIL_BUFFER_BIT);
   if (rejectInsideBeginEnd()) return;
   beforeStateChange();
   st_.stencil.writeMask = mask;
@@ -544,6 +571,7 @@ void Engine::stencilMask(GLuint mask) {
 
 void Engine::shadeModel(GLenum mode) {
   FGL_COMPILED(shadeModel(mode));
+  FGL_TOUCH(st_.lighting, GL_LIGHTING_BIT);
   if (rejectInsideBeginEnd()) return;
   if (mode != GL_FLAT && mode != GL_SMOOTH) {
     recordError(GL_INVALID_ENUM);

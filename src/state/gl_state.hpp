@@ -59,6 +59,7 @@ struct TransformState {
 struct ViewportState {
   int x = 0, y = 0, width = 0, height = 0;  // set to the drawable size at first MakeCurrent
   double nearVal = 0.0, farVal = 1.0;
+  bool operator==(const ViewportState&) const = default;
 };
 
 struct Light {
@@ -74,6 +75,7 @@ struct Light {
   float cosCutoff = -1;  // cosf(cutoff) clamped to >= 0 as the reference keeps it
   float constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
   bool enabled = false;
+  bool operator==(const Light&) const = default;
 };
 
 struct Material {
@@ -83,6 +85,7 @@ struct Material {
   Vec4 emission{0, 0, 0, 1};
   float shininess = 0;
   Vec3 colorIndexes{0, 1, 1};
+  bool operator==(const Material&) const = default;
 };
 
 struct LightingState {
@@ -101,6 +104,7 @@ struct LightingState {
     lights[0].diffuse = {1, 1, 1, 1};
     lights[0].specular = {1, 1, 1, 1};
   }
+  bool operator==(const LightingState&) const = default;
 };
 
 struct CurrentAttribs {
@@ -124,11 +128,13 @@ struct RasterState {
   uint16_t lineStipplePattern = 0xffff;
   float pointSize = 1;
   bool lineSmooth = false, pointSmooth = false, polygonSmooth = false;
+  bool operator==(const RasterState&) const = default;
 };
 
 struct ScissorState {
   bool enabled = false;
   int x = 0, y = 0, width = 0, height = 0;  // set to the drawable size at first MakeCurrent
+  bool operator==(const ScissorState&) const = default;
 };
 
 struct DepthState {
@@ -136,6 +142,7 @@ struct DepthState {
   GLenum func = GL_LESS;
   bool writeMask = true;
   double clearValue = 1.0;
+  bool operator==(const DepthState&) const = default;
 };
 
 struct ColorState {
@@ -148,6 +155,7 @@ struct ColorState {
   Vec4 clearColor{0, 0, 0, 0};
   Vec4 blendColor{0, 0, 0, 0};
   bool dither = true;
+  bool operator==(const ColorState&) const = default;
 };
 
 struct StencilState {
@@ -158,6 +166,7 @@ struct StencilState {
   uint32_t valueMask = 0xffu, writeMask = 0xffu;
   GLenum failOp = GL_KEEP, depthFailOp = GL_KEEP, passOp = GL_KEEP;
   int clearValue = 0;
+  bool operator==(const StencilState&) const = default;
 };
 
 struct PixelStoreModes {
@@ -186,6 +195,7 @@ struct ClientArrays {
 struct HintState {
   GLenum perspectiveCorrection = GL_DONT_CARE, pointSmooth = GL_DONT_CARE, lineSmooth = GL_DONT_CARE,
          polygonSmooth = GL_DONT_CARE, fog = GL_DONT_CARE;
+  bool operator==(const HintState&) const = default;
 };
 
 // Capabilities the reference accepts in glEnable/glIsEnabled whose rendering

@@ -456,6 +456,8 @@ std::string report(const std::vector<Sequence>& sequences) {
     const std::vector<std::string> found = runSequence(seq);
     if (found.empty()) continue;
     out += "\n[" + seq.name + "]\n";
+    if (std::getenv("FGL_STATE_STEPS"))  // the whole failing sequence, to reproduce it by hand
+      for (size_t i = 0; i < seq.steps.size(); ++i) out += format("  #%zu %s\n", i, seq.steps[i].call.c_str());
     for (size_t i = 0; i < found.size() && i < kMaxReportedPerSequence; ++i) out += "  " + found[i] + "\n";
     if (found.size() > kMaxReportedPerSequence)
       out += format("  ... and %zu more\n", found.size() - kMaxReportedPerSequence);
@@ -507,7 +509,7 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 // fixedgl yet. Listed, printed, and excluded from the failure until then.
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
-      "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)", "ATTRIB_STACK_DEPTH", "CURRENT_INDEX", "CURRENT_RASTER",
+      "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)", "CURRENT_INDEX", "CURRENT_RASTER",
       "FEEDBACK", "GL_FOG", "INDEX_", "LOGIC_OP_MODE", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
       "TEXTURE", "MAX_EVAL_ORDER", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
       "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
@@ -1217,6 +1219,82 @@ TEST_F(StateTest, ValidStateSetters) {
         CALL(glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)), CALL(glFlush()),
         CALL(glFinish())}},
   });
+}
+
+
+// ---------------------------------------------------------------- attribute stacks
+
+// Random state changes between glPushAttrib/glPopAttrib with random group masks
+// (and the client stack): every state value after every call must equal Mesa's.
+Sequence randomAttribSequence(uint32_t seed) {
+  std::mt19937 r(seed);
+  Sequence seq{format("attribute stacks, seed %u", seed), {}};
+  auto add = [&](std::string call, std::function<void(GlApi&)> f) { seq.steps.push_back(makeStep(call, f)); };
+  static const GLbitfield kGroups[] = {GL_CURRENT_BIT,   GL_POINT_BIT,     GL_LINE_BIT,        GL_POLYGON_BIT,
+                                       GL_LIGHTING_BIT,  GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT, GL_VIEWPORT_BIT,
+                                       GL_TRANSFORM_BIT, GL_ENABLE_BIT,    GL_COLOR_BUFFER_BIT, GL_HINT_BIT,
+                                       GL_LIST_BIT,      GL_SCISSOR_BIT,   GL_FOG_BIT,         GL_EVAL_BIT,
+                                       GL_TEXTURE_BIT,   GL_POLYGON_STIPPLE_BIT, GL_PIXEL_MODE_BIT, GL_MULTISAMPLE_BIT};
+  static const GLenum kCaps[] = {GL_LIGHTING,   GL_LIGHT1,      GL_COLOR_MATERIAL, GL_CULL_FACE,  GL_DEPTH_TEST,
+                                 GL_BLEND,      GL_ALPHA_TEST,  GL_SCISSOR_TEST,   GL_STENCIL_TEST, GL_NORMALIZE,
+                                 GL_CLIP_PLANE2, GL_LINE_STIPPLE, GL_POLYGON_OFFSET_FILL, GL_FOG, GL_TEXTURE_2D,
+                                 GL_DITHER,     GL_POINT_SMOOTH, GL_AUTO_NORMAL,    GL_POLYGON_STIPPLE};
+  for (int n = 0; n < 70; ++n) {
+    const int k = pick(r, 20);
+    if (k < 3) {
+      GLbitfield mask = 0;
+      const int groups = pick(r, 4) == 0 ? 20 : 1 + pick(r, 4);
+      for (int g = 0; g < groups; ++g) mask |= kGroups[pick(r, 20)];
+      if (pick(r, 8) == 0) mask = GL_ALL_ATTRIB_BITS;
+      add(format("glPushAttrib(0x%x)", mask), [=](GlApi& gl) { gl.glPushAttrib(mask); });
+    } else if (k < 6) {
+      add("glPopAttrib()", [](GlApi& gl) { gl.glPopAttrib(); });
+    } else if (k == 6) {
+      const GLbitfield mask = pick(r, 3) == 0 ? GL_CLIENT_ALL_ATTRIB_BITS
+                                              : (pick(r, 2) ? GL_CLIENT_PIXEL_STORE_BIT : GL_CLIENT_VERTEX_ARRAY_BIT);
+      add(format("glPushClientAttrib(0x%x)", mask), [=](GlApi& gl) { gl.glPushClientAttrib(mask); });
+    } else if (k == 7) {
+      add("glPopClientAttrib()", [](GlApi& gl) { gl.glPopClientAttrib(); });
+    } else if (k < 10) {
+      const GLenum cap = kCaps[pick(r, int(std::size(kCaps)))];
+      const bool on = pick(r, 2);
+      add(format("glEnable/Disable(0x%x, %d)", cap, on), [=](GlApi& gl) { on ? gl.glEnable(cap) : gl.glDisable(cap); });
+    } else {
+      const float a = uni(r, 0, 1), b = uni(r, 0, 1), c = uni(r, 0, 1);
+      switch (k) {
+        case 10: add("glColor3f", [=](GlApi& gl) { gl.glColor4f(a, b, c, 1); }); break;
+        case 11: add("glMaterialfv(diffuse)", [=](GlApi& gl) { gl.glMaterialfv(GL_FRONT, GL_DIFFUSE, fv(a, b, c, 1)); }); break;
+        case 12: add("glLightfv(position)", [=](GlApi& gl) { gl.glRotatef(a * 90, 0, 1, 0); gl.glLightfv(GL_LIGHT1, GL_POSITION, fv(a, b, c, 1)); }); break;
+        case 13: add("glViewport/DepthRange", [=](GlApi& gl) { gl.glViewport(int(a * 10), 2, 20 + int(b * 9), 30); gl.glDepthRange(a, b); }); break;
+        case 14: add("glScissor/DepthFunc", [=](GlApi& gl) { gl.glScissor(1, int(c * 5), 7, 8); gl.glDepthFunc(a < 0.5f ? GL_GREATER : GL_EQUAL); }); break;
+        case 15: add("glLineWidth/PointSize/Stipple", [=](GlApi& gl) { gl.glLineWidth(1 + a * 3); gl.glPointSize(1 + b * 4); gl.glLineStipple(1 + int(c * 3), 0xf0f0); }); break;
+        case 16: add("glPolygonMode/CullFace/Offset", [=](GlApi& gl) { gl.glPolygonMode(GL_BACK, GL_LINE); gl.glCullFace(a < 0.5f ? GL_FRONT : GL_BACK); gl.glPolygonOffset(a, b); }); break;
+        case 17: add("glMatrixMode/ClipPlane/ShadeModel", [=](GlApi& gl) { gl.glMatrixMode(a < 0.5f ? GL_PROJECTION : GL_MODELVIEW); gl.glClipPlane(GL_CLIP_PLANE2, dv(a, b, c, 1)); gl.glShadeModel(b < 0.5f ? GL_FLAT : GL_SMOOTH); }); break;
+        case 18: add("glStencil*/ColorMask/BlendFunc/ClearColor", [=](GlApi& gl) { gl.glStencilFunc(GL_LESS, int(a * 9), 0x3f); gl.glStencilOp(GL_INCR, GL_KEEP, GL_INVERT); gl.glColorMask(a < 0.5f, 1, b < 0.5f, 1); gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE); gl.glClearColor(a, b, c, 0.5f); }); break;
+        default: add("glHint/PixelStore/ListBase/ColorMaterial/LightModel", [=](GlApi& gl) { gl.glHint(GL_FOG_HINT, GL_NICEST); gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 2); gl.glListBase(int(a * 100)); gl.glColorMaterial(GL_FRONT, GL_SPECULAR); gl.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, b < 0.5f); gl.glEnableClientState(GL_COLOR_ARRAY); }); break;
+      }
+    }
+  }
+  return seq;
+}
+
+TEST_F(StateTest, AttributeStacks) {
+  std::vector<Sequence> sequences;
+  for (uint32_t seed = 1; seed <= 40; ++seed) sequences.push_back(randomAttribSequence(seed));
+  std::vector<Step> overflow;
+  for (int i = 0; i < 18; ++i) overflow.push_back(CALL(glPushAttrib(GL_ALL_ATTRIB_BITS)));
+  for (int i = 0; i < 18; ++i) overflow.push_back(CALL(glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS)));
+  for (int i = 0; i < 19; ++i) overflow.push_back(CALL(glPopAttrib()));
+  for (int i = 0; i < 19; ++i) overflow.push_back(CALL(glPopClientAttrib()));
+  sequences.push_back({"attribute stack overflow and underflow", overflow});
+  sequences.push_back({"attribute stacks inside glBegin/glEnd",
+                       {CALL(glBegin(GL_POINTS)), INSIDE(glPushAttrib(GL_ALL_ATTRIB_BITS)), INSIDE(glPopAttrib()),
+                        INSIDE(glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS)), INSIDE(glPopClientAttrib()), CALL(glEnd())}});
+  sequences.push_back({"colour material enabled by a pop takes the current colour",
+                       {CALL(glPushAttrib(GL_ENABLE_BIT)), CALL(glEnable(GL_COLOR_MATERIAL)), CALL(glPushAttrib(GL_ENABLE_BIT)),
+                        CALL(glDisable(GL_COLOR_MATERIAL)), CALL(glColor3f(0.3f, 0.6f, 0.9f)), CALL(glPopAttrib()),
+                        CALL(glPopAttrib())}});
+  expectAgree(sequences);
 }
 
 }  // namespace
