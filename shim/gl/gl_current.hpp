@@ -2,6 +2,7 @@
 // current context a call is ignored, with one line on stderr the first time.
 #pragma once
 
+#include <atomic>
 #include <cstdio>
 
 #include "core/engine.hpp"
@@ -11,11 +12,9 @@ namespace fgl::shim {
 inline Engine* currentFor(const char* name) {
   Engine* e = currentEngine();
   if (!e) {
-    static bool warned = false;
-    if (!warned) {
+    static std::atomic<bool> warned{false};  // threads without a context may call at once
+    if (!warned.exchange(true))
       std::fprintf(stderr, "fixedgl: %s called with no current GL context; ignored\n", name);
-      warned = true;
-    }
   }
   return e;
 }

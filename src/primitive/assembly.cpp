@@ -299,7 +299,11 @@ void PrimitiveAssembler::rasterLine(const ProcessedVertex& a, const ProcessedVer
 void PrimitiveAssembler::point(const ProcessedVertex& a) {
   if (a.clipMask != 0) return;  // points are clipped by their centre
   raster::RasterPrim prim;
-  if (raster::setupPoint(toSetup(a, false), d_.point, prim)) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
+  // Flat and constant colours are constant inputs of the reference's point
+  // setup (exact values); only the others carry v * (1/w) through the divide.
+  raster::PointState ps = d_.point;
+  ps.perspectiveMask &= ~colorFlatMask_;
+  if (raster::setupPoint(toSetup(a, false), ps, prim)) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
 }
 
 }  // namespace fgl
