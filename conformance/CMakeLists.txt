@@ -130,7 +130,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fixedgl_side.txt "${CONF_SIDE}\n")
 # writes its heat maps with the suite's PNG writer; conf_report (one process per run) reads every
 # PNG back with OIIO and cross-checks OIIO::ImageBufAlgo::compare against conf_check's counts.
 add_executable(conf_check tools/check.cpp runner/png_write.c)
-target_include_directories(conf_check PRIVATE runner)
+target_include_directories(conf_check PRIVATE runner include)
 if(ZLIB_FOUND)
   target_compile_definitions(conf_check PRIVATE CONF_HAVE_ZLIB=1)
   target_link_libraries(conf_check PRIVATE ZLIB::ZLIB)

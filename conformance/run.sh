@@ -75,6 +75,7 @@ echo
 if [ -f "$summary" ]; then
   sed -n 's/^summary=/conformance: /p' "$summary"
   sed -n 's/^deviation_summary=/conformance: /p' "$summary"
+  sed -n 's/^hard_summary=/conformance: /p' "$summary"
   say "report: $(dirname "$summary")/index.html  (and REPORT.md)"
 else
   say "no report was written (see $log)"

@@ -65,3 +65,5 @@ add_subdirectory(programs)
 
 # Reliability: determinism of rendered bytes and a replay of the fuzz seed corpus.
 add_subdirectory(fuzz)
+# Shim robustness: gl* without a context, exit() inside glBegin, destroyed contexts, threads.
+add_subdirectory(robustness)

@@ -40,7 +40,8 @@
  *    scene a second time with FIXEDGL_MODE=spec (and, for information, =exact) and
  *    requires fixedgl's spec mode to equal the spec equations at every probe,
  *    Mesa to equal them at every control probe and to differ at every deviating
- *    one. A scene with spec_probes needs a mesa_note.
+ *    one. A scene with a deviating probe needs a mesa_note. The hard-case suite
+ *    adds two more kinds of probe (conf_probe.kind below).
  */
 #ifndef CONF_SCENE_H
 #define CONF_SCENE_H
@@ -61,7 +62,22 @@ typedef struct conf_probe {
     double rgba[4];    /* the spec equations' colour, before clamping to [0,1] */
     int deviates;      /* 1: Mesa is known to give something else here; 0: control probe */
     const char *what;  /* short label for the report (a string literal) */
+    /* The hard-case suite's probe kinds (a zero-initialised probe is CONF_PROBE_SPEC, as above):
+     *  CONF_PROBE_RANGE: the spec leaves the result undefined (NaN input, singular matrix, h = 0);
+     *    every side and mode must give a colour within [rgba, hi] per channel (floor/ceil to
+     *    8 bits): the envelope of what the equations give for any value of the undefined term,
+     *    or [0,1] when nothing is promised beyond "no crash, deterministic".
+     *  CONF_PROBE_COUNT: the frame encodes a coverage count by additive blending of rgba per
+     *    hit over the clear colour: every pixel of the frame must be hit at most once, and
+     *    every pixel of the rectangle [x, x1) x [y, y1) exactly once (on every side and mode).
+ *  CONF_PROBE_DEPTH: the pixel's window depth (24-bit value / (2^24 - 1)) must lie within
+ *    [rgba[0], hi[0]] on every side and mode (the spec's depth, widened by its precision). */
+    int kind;
+    double hi[4];
+    int x1, y1;
 } conf_probe;
+
+enum { CONF_PROBE_SPEC = 0, CONF_PROBE_RANGE = 1, CONF_PROBE_COUNT = 2, CONF_PROBE_DEPTH = 3 };
 
 typedef int (*conf_spec_fn)(int width, int height, conf_probe *out, int max);
 

@@ -121,13 +121,22 @@ int check_registry() {
         if ((s->tol.delta || s->tol.pixels) && !(s->tol_reason && *s->tol_reason)) {
             std::fprintf(stderr, "scene '%s': tolerance %d/%d without .tol_reason\n", s->name, s->tol.delta, s->tol.pixels); ++bad;
         }
-        if (s->spec_probes && !(s->mesa_note && *s->mesa_note)) {
-            std::fprintf(stderr, "scene '%s': spec_probes without .mesa_note\n", s->name); ++bad;
-        }
         if (s->spec_probes) {
             std::vector<conf_probe> p(256);
             int n = s->spec_probes(s->width, s->height, p.data(), (int)p.size());
             if (n <= 0 || n > (int)p.size()) { std::fprintf(stderr, "scene '%s': spec_probes returned %d\n", s->name, n); ++bad; }
+            bool deviating = false;  // a probe where Mesa is said to deviate needs the scene's .mesa_note
+            for (int i = 0; i < n && i < (int)p.size(); ++i) {
+                const conf_probe &q = p[(size_t)i];
+                if (q.kind == CONF_PROBE_SPEC && q.deviates) deviating = true;
+                if (q.kind < CONF_PROBE_SPEC || q.kind > CONF_PROBE_DEPTH ||
+                    (q.kind == CONF_PROBE_COUNT && (q.x1 <= q.x || q.y1 <= q.y || q.x1 > s->width || q.y1 > s->height))) {
+                    std::fprintf(stderr, "scene '%s': probe %d: bad kind or count rectangle\n", s->name, i); ++bad;
+                }
+            }
+            if (deviating && !(s->mesa_note && *s->mesa_note)) {
+                std::fprintf(stderr, "scene '%s': deviating spec probes without .mesa_note\n", s->name); ++bad;
+            }
             for (int i = 0; i < n && i < (int)p.size(); ++i)
                 if (p[(size_t)i].frame < 0 || p[(size_t)i].frame >= frames_of(s) || p[(size_t)i].x < 0 || p[(size_t)i].x >= s->width ||
                     p[(size_t)i].y < 0 || p[(size_t)i].y >= s->height) {
@@ -136,7 +145,7 @@ int check_registry() {
             // The spec leaves the direction of exact .5 ties open, and the reference's float
             // products land on either side of them: a probe must stay clear of ties.
             for (int i = 0; i < n && i < (int)p.size(); ++i)
-                for (int c = 0; c < 4; ++c) {
+                for (int c = 0; c < 4 && p[(size_t)i].kind == CONF_PROBE_SPEC; ++c) {
                     double v = std::min(1.0, std::max(0.0, p[(size_t)i].rgba[c])) * 255.0;
                     double fr = v - std::floor(v);
                     if (std::fabs(fr - 0.5) < 0.02) {
@@ -410,11 +419,13 @@ int run_scene(const conf_scene *sc, const std::string &mode, const std::string &
         std::string pp = out + "/probes.txt";
         FILE *pf = std::fopen(pp.c_str(), "w");
         if (!pf) return fail(2, "cannot write %s", pp.c_str());
-        std::fprintf(pf, "# frame\tx\ty (GL window coordinates)\tr\tg\tb\ta (spec equations, unclamped)\tdeviates\twhat\n");
+        std::fprintf(pf, "# frame\tx\ty (GL window coordinates)\tr\tg\tb\ta (spec equations, unclamped)\tdeviates\twhat"
+                         "\tkind\thi r\thi g\thi b\thi a\tx1\ty1 (see conf_probe in conf_scene.h)\n");
         for (int i = 0; i < nprobes; ++i) {
             const conf_probe &q = p[(size_t)i];
-            std::fprintf(pf, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%d\t%s\n", q.frame, q.x, q.y, q.rgba[0], q.rgba[1],
-                         q.rgba[2], q.rgba[3], q.deviates ? 1 : 0, clean(q.what).c_str());
+            std::fprintf(pf, "%d\t%d\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%d\t%s\t%d\t%.17g\t%.17g\t%.17g\t%.17g\t%d\t%d\n", q.frame,
+                         q.x, q.y, q.rgba[0], q.rgba[1], q.rgba[2], q.rgba[3], q.deviates ? 1 : 0, clean(q.what).c_str(), q.kind,
+                         q.hi[0], q.hi[1], q.hi[2], q.hi[3], q.x1, q.y1);
         }
         if (std::fclose(pf) != 0) return fail(2, "cannot write %s", pp.c_str());
     }

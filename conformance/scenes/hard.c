@@ -13,6 +13,7 @@
  *    shininess 0 with and without attenuation, NaN and infinite colours,
  *    two-sided lighting on zero-area triangles with culling. */
 #include "common.h"
+#include "spec_eq.h"
 
 #include <math.h>
 
@@ -580,34 +581,60 @@ static void draw_zero_area_cull(int frame, int w, int h)
     glFrontFace(GL_CCW);
 }
 
+/* ---- probes: every frame also runs in fixedgl's spec and exact modes ------------------------------ */
+/* These cases are path dependent or undefined in the spec (the quad diagonal, h = 0, a light at a
+ * vertex, singular matrices, NaN input, .5 ties, zero-area two-sided polygons), or are covered
+ * with exact spec values by the point probes of hard2.c and deviations.c. One probe per frame at
+ * the centre records what every side gives there; the gates are those of an undefined result:
+ * no crash, the reference's GL errors, deterministic images (see conf_probe_any). */
+#define HARD_RECORD(fn, nf, what)                                                                \
+    static int fn(int w, int h, conf_probe *out, int max)                                      \
+    {                                                                                          \
+        int n = 0;                                                                             \
+        for (int f = 0; f < (nf); ++f) conf_probe_any(out, &n, max, f, w / 2, h / 2, what);     \
+        return n;                                                                              \
+    }
+HARD_RECORD(rec_quad, 8, "quad diagonal (path dependent, either allowed)")
+HARD_RECORD(rec_quad_clipped, 6, "clipped quad / polygon diagonal (either allowed)")
+HARD_RECORD(rec_light_at_vertex, 3, "light at a vertex: VP undefined")
+HARD_RECORD(rec_h_zero, 4, "h = 0: specular undefined")
+HARD_RECORD(rec_spot90, 3, "spot cutoff 90 grid (boundary: dev_spot_boundary)")
+HARD_RECORD(rec_zero_normals, 4, "zero / length-2 normals grid (points: hard_normal_magnitudes)")
+HARD_RECORD(rec_singular, 4, "singular modelview sphere (undefined)")
+HARD_RECORD(rec_color_sums, 4, "colour sums sphere (points: hard_color_sums_points)")
+HARD_RECORD(rec_ties, 14, "exact .5 colour ties (direction open)")
+HARD_RECORD(rec_shininess0, 3, "shininess 0 sphere (points: dev_shininess0_att)")
+HARD_RECORD(rec_nan_colors, 3, "NaN / Inf colours (undefined)")
+HARD_RECORD(rec_zero_area, 4, "two-sided zero-area triangles (dev_two_side_zero_area)")
+
 const conf_scene conf_scenes_hard[] = {
-    { .name = "hard_quad_nonaffine", .width = 128, .height = 128, .frames = 8, .draw = draw_quad_nonaffine,
+    { .name = "hard_quad_nonaffine", .width = 128, .height = 128, .frames = 8, .draw = draw_quad_nonaffine, .spec_probes = rec_quad,
       .desc = "non-affine quad colours, unclipped: GL_QUADS immediate / glDrawArrays / glDrawElements / GL_QUAD_STRIP / "
               "GL_POLYGON / front GL_LINE + back filled / glArrayElement / front filled + back GL_LINE" },
-    { .name = "hard_quad_nonaffine_clipped", .width = 128, .height = 128, .frames = 6, .draw = draw_quad_nonaffine_clipped,
+    { .name = "hard_quad_nonaffine_clipped", .width = 128, .height = 128, .frames = 6, .draw = draw_quad_nonaffine_clipped, .spec_probes = rec_quad_clipped,
       .desc = "non-affine quad colours: clipped quads / on-screen quad batched with a clipped one (same block, two "
               "blocks) / clipped GL_POLYGON / clipped GL_QUAD_STRIP / after a clipped triangle" },
-    { .name = "hard_light_at_vertex", .width = 96, .height = 96, .frames = 3, .draw = draw_light_at_vertex,
+    { .name = "hard_light_at_vertex", .width = 96, .height = 96, .frames = 3, .draw = draw_light_at_vertex, .spec_probes = rec_light_at_vertex,
       .desc = "positional light exactly at a grid vertex: default attenuation / spot / 1e-6 above with attenuation" },
-    { .name = "hard_h_zero", .width = 96, .height = 96, .frames = 4, .draw = draw_h_zero,
+    { .name = "hard_h_zero", .width = 96, .height = 96, .frames = 4, .draw = draw_h_zero, .spec_probes = rec_h_zero,
       .desc = "half vector h = 0 (light straight behind, infinite viewer): shininess 0 / 10 / local viewer / directional (0,0,-1)" },
-    { .name = "hard_spot90", .width = 96, .height = 96, .frames = 3, .draw = draw_spot90,
+    { .name = "hard_spot90", .width = 96, .height = 96, .frames = 3, .draw = draw_spot90, .spec_probes = rec_spot90,
       .desc = "spot cutoff 90 with the spot axis perpendicular to grid rows: exponent 0 / 1 / direction from double sin/cos" },
-    { .name = "hard_zero_normals", .width = 96, .height = 96, .frames = 4, .draw = draw_zero_normals,
+    { .name = "hard_zero_normals", .width = 96, .height = 96, .frames = 4, .draw = draw_zero_normals, .spec_probes = rec_zero_normals,
       .desc = "zero normals without / with GL_NORMALIZE / with GL_RESCALE_NORMAL; length-2 normals unnormalised" },
-    { .name = "hard_singular_modelview", .width = 96, .height = 96, .frames = 4, .draw = draw_singular,
+    { .name = "hard_singular_modelview", .width = 96, .height = 96, .frames = 4, .draw = draw_singular, .spec_probes = rec_singular,
       .desc = "lit sphere under glScalef(1,1,0) / (0,1,1) / (1,1,1e-20) / (1,1,0) with GL_NORMALIZE" },
-    { .name = "hard_color_sums", .width = 96, .height = 96, .frames = 4, .draw = draw_color_sums,
+    { .name = "hard_color_sums", .width = 96, .height = 96, .frames = 4, .draw = draw_color_sums, .spec_probes = rec_color_sums,
       .desc = "emission .8 + ambient -.5 / material ambient 1e30,-1e30 / lights of 5 and -2 / separate specular sum > 1" },
-    { .name = "hard_ties", .width = 64, .height = 64, .frames = 14, .draw = draw_ties,
+    { .name = "hard_ties", .width = 64, .height = 64, .frames = 14, .draw = draw_ties, .spec_probes = rec_ties,
       .desc = "exact .5 ties (0.3, 0.9): constant colour outside glBegin / per vertex / perspective + depth / polygon "
               "offset / POINT+LINE modes / lines and points / clear colour / lit emission / colour changed between "
               "two glBegin blocks, perspective and ortho" },
-    { .name = "hard_shininess0", .width = 96, .height = 96, .frames = 3, .draw = draw_shininess0,
+    { .name = "hard_shininess0", .width = 96, .height = 96, .frames = 3, .draw = draw_shininess0, .spec_probes = rec_shininess0,
       .desc = "shininess 0: degenerate LIT (directional) / two-sided with back shininess 5 / attenuated positional light" },
-    { .name = "hard_nan_colors", .width = 64, .height = 64, .frames = 3, .draw = draw_nan_colors,
+    { .name = "hard_nan_colors", .width = 64, .height = 64, .frames = 3, .draw = draw_nan_colors, .spec_probes = rec_nan_colors,
       .desc = "NaN / +-Inf glColor outside glBegin / per vertex, lighting off; NaN from lighting (attenuated light at a vertex)" },
-    { .name = "hard_zero_area_cull", .width = 64, .height = 64, .frames = 4, .draw = draw_zero_area_cull,
+    { .name = "hard_zero_area_cull", .width = 64, .height = 64, .frames = 4, .draw = draw_zero_area_cull, .spec_probes = rec_zero_area,
       .desc = "two-sided zero-area triangles in GL_LINE mode: no culling / cull front / cull back / glFrontFace(GL_CW)" },
     CONF_END
 };

@@ -189,10 +189,64 @@ void conf_probe_add(conf_probe *out, int *count, int max, int frame, int x, int 
 {
     if (*count >= max) return;
     conf_probe *p = &out[(*count)++];
+    memset(p, 0, sizeof *p); /* kind CONF_PROBE_SPEC, no envelope, no count rectangle */
     p->frame = frame;
     p->x = x;
     p->y = y;
     for (int c = 0; c < 4; ++c) p->rgba[c] = rgba[c];
     p->deviates = deviates;
+    p->what = what;
+}
+
+void conf_probe_range(conf_probe *out, int *count, int max, int frame, int x, int y, const double lo[4],
+                      const double hi[4], const char *what)
+{
+    if (*count >= max) return;
+    conf_probe *p = &out[(*count)++];
+    memset(p, 0, sizeof *p);
+    p->kind = CONF_PROBE_RANGE;
+    p->frame = frame;
+    p->x = x;
+    p->y = y;
+    for (int c = 0; c < 4; ++c) {
+        p->rgba[c] = lo[c];
+        p->hi[c] = hi[c];
+    }
+    p->what = what;
+}
+
+void conf_probe_any(conf_probe *out, int *count, int max, int frame, int x, int y, const char *what)
+{
+    static const double lo[4] = { 0, 0, 0, 0 }, hi[4] = { 1, 1, 1, 1 };
+    conf_probe_range(out, count, max, frame, x, y, lo, hi, what);
+}
+
+void conf_probe_count(conf_probe *out, int *count, int max, int frame, double step_red, int x0, int y0, int x1, int y1,
+                      const char *what)
+{
+    if (*count >= max) return;
+    conf_probe *p = &out[(*count)++];
+    memset(p, 0, sizeof *p);
+    p->kind = CONF_PROBE_COUNT;
+    p->frame = frame;
+    p->x = x0;
+    p->y = y0;
+    p->x1 = x1;
+    p->y1 = y1;
+    p->rgba[0] = step_red;
+    p->what = what;
+}
+
+void conf_probe_depth(conf_probe *out, int *count, int max, int frame, int x, int y, double zlo, double zhi, const char *what)
+{
+    if (*count >= max) return;
+    conf_probe *p = &out[(*count)++];
+    memset(p, 0, sizeof *p);
+    p->kind = CONF_PROBE_DEPTH;
+    p->frame = frame;
+    p->x = x;
+    p->y = y;
+    p->rgba[0] = zlo;
+    p->hi[0] = zhi;
     p->what = what;
 }

@@ -63,4 +63,17 @@ int conf_sl_unorm8(double c);
 void conf_probe_add(conf_probe *out, int *count, int max, int frame, int x, int y, const double rgba[4],
                     int deviates, const char *what);
 
+/* The hard-case suite's probes (conf_probe.kind, see conf_scene.h):
+ * conf_probe_range: the spec leaves the value undefined; every side must stay within [lo, hi].
+ * conf_probe_any: the same with [0,1]: only "no crash, deterministic, same GL errors" is asked.
+ * conf_probe_count: additive coverage count, `step_red` added to red per hit: no pixel of the
+ *   frame hit twice, every pixel of [x0,x1) x [y0,y1) (window coordinates) hit exactly once. */
+void conf_probe_range(conf_probe *out, int *count, int max, int frame, int x, int y, const double lo[4],
+                      const double hi[4], const char *what);
+void conf_probe_any(conf_probe *out, int *count, int max, int frame, int x, int y, const char *what);
+void conf_probe_count(conf_probe *out, int *count, int max, int frame, double step_red, int x0, int y0, int x1, int y1,
+                      const char *what);
+/* conf_probe_depth: the window depth at (x, y) must lie in [zlo, zhi] on every side. */
+void conf_probe_depth(conf_probe *out, int *count, int max, int frame, int x, int y, double zlo, double zhi, const char *what);
+
 #endif

@@ -42,6 +42,7 @@
 #include <thread>
 #include <vector>
 
+#include "conf_scene.h"
 #include "kv.hpp"
 #include "png_write.h"
 
@@ -569,10 +570,23 @@ int main(int argc, char **argv) {
     if (ref_min > 0) res.setf("time_ratio_min", fgl_min / ref_min, "%.4f");
 
 
-    // ---- 4. "Mesa deviates" check: fixedgl's spec mode against the spec equations ---------
-    // Scenes with spec probes (conf_scene.spec_probes): the reference runner wrote the spec
-    // equations' colours at the probe pixels (probes.txt). fixedgl is run again with
-    // FIXEDGL_MODE=spec (gating) and FIXEDGL_MODE=exact (shown only).
+    // ---- 4. probes: "Mesa deviates" checks and the hard-case suite, in all three modes ------
+    // Scenes with probes (conf_scene.spec_probes): the reference runner wrote the probes
+    // (probes.txt: the spec equations' colours, envelopes for undefined results, coverage-count
+    // rectangles). fixedgl is run again with FIXEDGL_MODE=spec and FIXEDGL_MODE=exact, and every
+    // probe is judged on every side:
+    //   CONF_PROBE_SPEC   spec mode = RNE(equations x 255) exactly; exact mode within
+    //                     kExactTol of it; Mesa = the equations at control probes and differs at
+    //                     deviating ones; default mode is gated by bit-exactness with Mesa (step 3)
+    //   CONF_PROBE_RANGE  the spec leaves the value undefined: every side within the envelope
+    //   CONF_PROBE_COUNT  every side: no pixel of the frame hit twice, the rectangle hit once
+    // and the spec/exact runs must not crash, must raise the reference's GL errors and must
+    // reproduce their own images (determinism).
+    // kExactTol: exact mode evaluates transform and lighting in double, but its inputs are the
+    // floats GL received and its colour reaches 8 bits through the same float conversion as the
+    // other modes; the probes keep 0.02 LSB away from rounding ties, so 1 LSB covers only the
+    // spec's own accuracy allowance (OpenGL 2.1 §2.1.1, about 1 part in 1e5) and never a wrong term.
+    constexpr int kExactTol = 1;
     std::string spec_line;
     const int nprobes = (int)ref.meta.integer("spec_probes", 0);
     if (nprobes > 0 && o.fgl_label == "selftest") {
@@ -580,8 +594,8 @@ int main(int argc, char **argv) {
         res.set("spec.reason", "the self-test 'fixedgl' side is the system OSMesa, which has no spec mode");
     } else if (nprobes > 0) {
         struct Probe {
-            int frame = 0, x = 0, y = 0, deviates = 0;
-            double f[4] = {0, 0, 0, 0};
+            int frame = 0, x = 0, y = 0, deviates = 0, kind = 0, x1 = 0, y1 = 0;
+            double f[4] = {0, 0, 0, 0}, hi[4] = {0, 0, 0, 0};
             std::string what;
         };
         std::vector<Probe> probes;
@@ -598,6 +612,11 @@ int main(int argc, char **argv) {
                 for (int c = 0; c < 4; ++c) q.f[c] = std::strtod(f[3 + c].c_str(), nullptr);
                 q.deviates = std::atoi(f[7].c_str());
                 q.what = f[8];
+                if (f.size() >= 16) {
+                    q.kind = std::atoi(f[9].c_str());
+                    for (int c = 0; c < 4; ++c) q.hi[c] = std::strtod(f[10 + c].c_str(), nullptr);
+                    q.x1 = std::atoi(f[14].c_str()); q.y1 = std::atoi(f[15].c_str());
+                }
                 probes.push_back(q);
             }
         }
@@ -610,25 +629,36 @@ int main(int argc, char **argv) {
         };
         RunResult rs = run_mode("spec"), rx = run_mode("exact");
         std::vector<Image> spec_img, exact_img;
-        std::string spec_err;
-        if (!rs.ok()) spec_err = "spec-mode runner " + rs.describe() + ": " + last_lines(rs.log, 3);
-        else if (rs.meta.get("fixedgl_mode") != "spec") spec_err = "spec-mode runner did not see FIXEDGL_MODE=spec";
-        for (int f = 0; f < nframes && spec_err.empty(); ++f) {
-            spec_img.push_back(load_frame(rs.dir, f));
-            if (!spec_img.back().error.empty()) spec_err = spec_img.back().error;
-            else write_view(spec_img.back(), rs.dir + "/view_f" + std::to_string(f) + ".png");
-        }
-        for (int f = 0; f < nframes && rx.ok(); ++f) {
-            exact_img.push_back(load_frame(rx.dir, f));
-            if (!exact_img.back().error.empty()) { exact_img.clear(); break; }
-            write_view(exact_img.back(), rx.dir + "/view_f" + std::to_string(f) + ".png");
-        }
-        auto px = [](const std::vector<Image> &v, const Probe &q) -> std::array<int, 4> {
+        // a mode's run: crash, wrong mode, unreadable frames, GL errors the reference did not raise,
+        // or images that its own repetition does not reproduce
+        auto load_mode = [&](const RunResult &r, const std::string &mode, std::vector<Image> &imgs) -> std::string {
+            if (!r.ok()) return mode + "-mode runner " + r.describe() + ": " + last_lines(r.log, 3);
+            if (r.meta.get("fixedgl_mode") != mode) return mode + "-mode runner did not see FIXEDGL_MODE=" + mode;
+            if (r.meta.integer("repeat_identical", 1) != 1)
+                return mode + " mode is not repeatable (frame " + r.meta.get("repeat_mismatch_frame") + ")";
+            for (int f = 0; f < nframes; ++f) {
+                const std::string fs_ = "f" + std::to_string(f);
+                imgs.push_back(load_frame(r.dir, f));
+                if (!imgs.back().error.empty()) return imgs.back().error;
+                write_view(imgs.back(), r.dir + "/view_" + fs_ + ".png");
+                const std::string fe = r.meta.get(fs_ + ".gl_error", "0x0000");
+                if (fe != ref.meta.get(fs_ + ".gl_error", "0x0000"))
+                    return mode + " mode raised GL error " + fe + " in frame " + std::to_string(f);
+            }
+            return "";
+        };
+        const std::string spec_err = load_mode(rs, "spec", spec_img);
+        const std::string exact_err = load_mode(rx, "exact", exact_img);
+        if (!spec_err.empty()) spec_img.clear();
+        if (!exact_err.empty()) exact_img.clear();
+        res.set("spec.run", spec_err.empty() ? "ok" : spec_err);
+        res.set("exact.run", exact_err.empty() ? "ok" : exact_err);
+        auto px = [](const std::vector<Image> &v, int frame, int x, int y) -> std::array<int, 4> {
             std::array<int, 4> r{-1, -1, -1, -1};
-            if (q.frame >= (int)v.size()) return r;
-            const Image &im = v[(size_t)q.frame];
-            if (q.x < 0 || q.y < 0 || q.x >= im.w || q.y >= im.h) return r;
-            const size_t i = ((size_t)(im.h - 1 - q.y) * im.w + q.x) * 4;  // images are stored top row first
+            if (frame >= (int)v.size()) return r;
+            const Image &im = v[(size_t)frame];
+            if (x < 0 || y < 0 || x >= im.w || y >= im.h) return r;
+            const size_t i = ((size_t)(im.h - 1 - y) * im.w + x) * 4;  // images are stored top row first
             for (int c = 0; c < 4; ++c) r[c] = im.rgba[i + c];
             return r;
         };
@@ -636,36 +666,147 @@ int main(int argc, char **argv) {
             if (a[0] < 0) return std::string("-");
             return std::to_string(a[0]) + "," + std::to_string(a[1]) + "," + std::to_string(a[2]) + "," + std::to_string(a[3]);
         };
-        int n_spec_ok = 0, n_dev = 0, n_dev_seen = 0, n_ctrl_bad = 0, n_exact_ok = 0;
+        auto to8 = [](double v) { return (int)std::nearbyint(std::min(1.0, std::max(0.0, v)) * 255.0); };  // RNE, double
+        // One probe on one side: {-1 n/a, 0 fail, 1 pass} and the value shown.
+        struct Judged {
+            int ok = -1;
+            std::string value = "-";
+        };
+        auto judge_count = [&](const Probe &q, const std::vector<Image> &v) {
+            Judged j;
+            if (q.frame >= (int)v.size()) return j;
+            const Image &im = v[(size_t)q.frame];
+            const int step = to8(q.f[0]), base = (int)clear[(size_t)q.frame][0];
+            long long twice = 0, inside = 0, inside_once = 0;
+            for (int y = 0; y < im.h; ++y)
+                for (int x = 0; x < im.w; ++x) {
+                    const int d = (int)im.rgba[((size_t)(im.h - 1 - y) * im.w + x) * 4] - base;
+                    const int hits = d == 0 ? 0 : d == step ? 1 : 2;  // anything else: hit more than once, or garbage
+                    if (hits > 1) ++twice;
+                    if (x >= q.x && x < q.x1 && y >= q.y && y < q.y1) {
+                        ++inside;
+                        if (hits == 1) ++inside_once;
+                    }
+                }
+            j.ok = (twice == 0 && inside_once == inside) ? 1 : 0;
+            j.value = std::to_string(inside_once) + "/" + std::to_string(inside) + " once, " + std::to_string(twice) + " px >1";
+            return j;
+        };
+        auto judge = [&](const Probe &q, const std::vector<Image> &v, const std::string &side,
+                         const std::array<int, 4> &want) {
+            if (q.kind == CONF_PROBE_COUNT) return judge_count(q, v);
+            Judged j;
+            if (q.kind == CONF_PROBE_DEPTH) {
+                if (q.frame >= (int)v.size()) return j;
+                const Image &im = v[(size_t)q.frame];
+                if (q.x < 0 || q.y < 0 || q.x >= im.w || q.y >= im.h) return j;
+                const double z = (double)im.depth[(size_t)(im.h - 1 - q.y) * im.w + q.x] / 16777215.0;
+                char b[48];
+                std::snprintf(b, sizeof b, "z %.7f", z);
+                j.value = b;
+                j.ok = (z >= q.f[0] && z <= q.hi[0]) ? 1 : 0;
+                return j;
+            }
+            const std::array<int, 4> p = px(v, q.frame, q.x, q.y);
+            j.value = str4(p);
+            if (p[0] < 0) return j;
+            if (q.kind == CONF_PROBE_RANGE) {
+                j.ok = 1;
+                for (int c = 0; c < 4; ++c) {
+                    const int lo = (int)std::floor(std::clamp(q.f[c], 0.0, 1.0) * 255.0);
+                    const int hi = (int)std::ceil(std::clamp(q.hi[c], 0.0, 1.0) * 255.0);
+                    if (p[c] < lo || p[c] > hi) j.ok = 0;
+                }
+                return j;
+            }
+            int dmax = 0;
+            for (int c = 0; c < 4; ++c) dmax = std::max(dmax, std::abs(p[c] - want[c]));
+            if (side == "mesa") j.ok = (q.deviates ? dmax != 0 : dmax == 0) ? 1 : 0;
+            else if (side == "spec") j.ok = dmax == 0 ? 1 : 0;
+            else if (side == "exact") j.ok = dmax <= kExactTol ? 1 : 0;
+            return j;  // default: gated by bit-exactness with Mesa, shown here
+        };
+        int n_spec_ok = 0, n_dev = 0, n_dev_seen = 0, n_ctrl_bad = 0, n_exact_ok = 0, n_range = 0, n_count = 0;
         std::vector<std::string> spec_problems;
+        // per frame: the verdict of each mode over the frame's probes (the hard-case table)
+        struct FrameVerdict {
+            int first = -1, n = 0, n_spec = 0;
+            bool mesa = true, dflt = true, spec = true, exact = true;
+        };
+        std::vector<FrameVerdict> fv((size_t)nframes);
         for (size_t i = 0; i < probes.size(); ++i) {
             const Probe &q = probes[i];
             std::array<int, 4> want{};
-            for (int c = 0; c < 4; ++c) {
-                double v = std::min(1.0, std::max(0.0, q.f[c]));
-                want[c] = (int)std::nearbyint(v * 255.0);  // RNE to 8 bits, in double
-            }
+            for (int c = 0; c < 4; ++c) want[c] = to8(q.f[c]);
             want[0] = std::clamp(want[0] + o.spec_perturb, 0, 255);
-            const std::array<int, 4> mv = px(ref_img, q), dv = px(fgl_img, q), sv = px(spec_img, q), xv = px(exact_img, q);
-            const bool spec_ok = spec_err.empty() && sv == want;
-            const bool mesa_eq = mv == want;
-            std::string verdict;
-            if (spec_ok) ++n_spec_ok;
-            if (xv == want) ++n_exact_ok;
-            if (q.deviates) {
-                ++n_dev;
-                if (!mesa_eq) ++n_dev_seen;
-            } else if (!mesa_eq) {
-                ++n_ctrl_bad;
+            const Judged jm = judge(q, ref_img, "mesa", want), jd = judge(q, fgl_img, "default", want);
+            const Judged js = spec_err.empty() ? judge(q, spec_img, "spec", want) : Judged{0, "-"};
+            const Judged jx = exact_err.empty() ? judge(q, exact_img, "exact", want) : Judged{0, "-"};
+            std::string verdict, expect;
+            if (q.kind == CONF_PROBE_SPEC) {
+                expect = str4(want);
+                if (js.ok == 1) ++n_spec_ok;
+                if (jx.ok == 1) ++n_exact_ok;
+                if (q.deviates) {
+                    ++n_dev;
+                    if (jm.ok == 1) ++n_dev_seen;
+                } else if (jm.ok != 1) {
+                    ++n_ctrl_bad;
+                }
+                if (js.ok != 1) verdict = "FAIL: spec mode differs from the spec equations";
+                else if (jx.ok != 1) verdict = "FAIL: exact mode is more than " + std::to_string(kExactTol) + " step from the spec equations";
+                else if (jm.ok != 1 && q.deviates) verdict = "FAIL: Mesa was expected to deviate here but equals the spec";
+                else if (jm.ok != 1) verdict = "FAIL: control probe, Mesa should equal the spec equations";
+                else verdict = q.deviates ? "pass (Mesa deviates)" : "pass (control: Mesa agrees)";
+            } else {
+                if (q.kind == CONF_PROBE_RANGE) {
+                    ++n_range;
+                    std::array<int, 4> lo{}, hi{};
+                    for (int c = 0; c < 4; ++c) {
+                        lo[c] = (int)std::floor(std::clamp(q.f[c], 0.0, 1.0) * 255.0);
+                        hi[c] = (int)std::ceil(std::clamp(q.hi[c], 0.0, 1.0) * 255.0);
+                    }
+                    expect = "undefined: " + str4(lo) + " .. " + str4(hi);
+                } else if (q.kind == CONF_PROBE_DEPTH) {
+                    ++n_range;
+                    char b[96];
+                    std::snprintf(b, sizeof b, "depth %.7f .. %.7f", q.f[0], q.hi[0]);
+                    expect = b;
+                } else {
+                    ++n_count;
+                    expect = "count 1 in [" + std::to_string(q.x) + "," + std::to_string(q.x1) + ")x[" + std::to_string(q.y) +
+                             "," + std::to_string(q.y1) + "), <= 1 elsewhere";
+                }
+                const char *what_fails = q.kind == CONF_PROBE_RANGE   ? "outside the envelope"
+                                         : q.kind == CONF_PROBE_DEPTH ? "depth outside the spec's range"
+                                                                      : "coverage count is not 1";
+                std::string bad;
+                for (auto [name, j] : {std::pair<const char *, const Judged *>{"Mesa", &jm}, {"default", &jd}, {"spec", &js},
+                                       {"exact", &jx}})
+                    if (j->ok != 1) bad += std::string(bad.empty() ? "" : ", ") + name;
+                if (!bad.empty()) verdict = "FAIL: " + std::string(what_fails) + " (" + bad + ")";
+                else verdict = q.kind == CONF_PROBE_RANGE   ? "pass (undefined: every side inside the envelope)"
+                               : q.kind == CONF_PROBE_DEPTH ? "pass (every side's depth in the spec's range)"
+                                                            : "pass (every side covers exactly once)";
+                if (js.ok == 1) ++n_spec_ok;
+                if (jx.ok == 1) ++n_exact_ok;
             }
-            if (!spec_ok) verdict = "FAIL: spec mode differs from the spec equations";
-            else if (q.deviates && mesa_eq) verdict = "FAIL: Mesa was expected to deviate here but equals the spec";
-            else if (!q.deviates && !mesa_eq) verdict = "FAIL: control probe, Mesa should equal the spec equations";
-            else verdict = q.deviates ? "pass (Mesa deviates)" : "pass (control: Mesa agrees)";
             if (verdict.rfind("FAIL", 0) == 0)
                 spec_problems.push_back(q.what + " @(" + std::to_string(q.x) + "," + std::to_string(q.y) + ") f" +
-                                        std::to_string(q.frame) + ": " + verdict.substr(6) + " [mesa " + str4(mv) +
-                                        ", spec mode " + str4(sv) + ", equations " + str4(want) + "]");
+                                        std::to_string(q.frame) + ": " + verdict.substr(6) + " [mesa " + jm.value +
+                                        ", default " + jd.value + ", spec mode " + js.value + ", exact " + jx.value +
+                                        ", expected " + expect + "]");
+            if (q.frame >= 0 && q.frame < nframes) {
+                FrameVerdict &v = fv[(size_t)q.frame];
+                if (v.first < 0) v.first = (int)i;
+                ++v.n;
+                if (q.kind == CONF_PROBE_SPEC) ++v.n_spec;
+                // Mesa at a spec probe is information (it may deviate); at range/count probes it gates
+                v.mesa = v.mesa && (q.kind == CONF_PROBE_SPEC || jm.ok == 1);
+                v.dflt = v.dflt && (q.kind == CONF_PROBE_SPEC || jd.ok == 1);
+                v.spec = v.spec && js.ok == 1;
+                v.exact = v.exact && jx.ok == 1;
+            }
             const std::string pre = "probe." + std::to_string(i) + ".";
             char fb[160];
             std::snprintf(fb, sizeof fb, "%.6f,%.6f,%.6f,%.6f", q.f[0], q.f[1], q.f[2], q.f[3]);
@@ -673,23 +814,50 @@ int main(int argc, char **argv) {
             res.set(pre + "frame", q.frame);
             res.set(pre + "xy", std::to_string(q.x) + "," + std::to_string(q.y));
             res.set(pre + "deviates", q.deviates);
-            res.set(pre + "equations", str4(want));
-            res.set(pre + "equations_float", fb);
-            res.set(pre + "mesa", str4(mv));
-            res.set(pre + "fixedgl", str4(dv));
-            res.set(pre + "spec", str4(sv));
-            res.set(pre + "exact", str4(xv));
+            res.set(pre + "kind", q.kind == CONF_PROBE_SPEC    ? "spec"
+                                  : q.kind == CONF_PROBE_RANGE ? "undefined"
+                                  : q.kind == CONF_PROBE_DEPTH ? "depth"
+                                                               : "count");
+            res.set(pre + "equations", expect);
+            res.set(pre + "equations_float", q.kind == CONF_PROBE_SPEC ? std::string(fb) : std::string("-"));
+            res.set(pre + "mesa", jm.value);
+            res.set(pre + "fixedgl", jd.value);
+            res.set(pre + "spec", js.value);
+            res.set(pre + "exact", jx.value);
+            res.set(pre + "mesa_agrees", q.kind == CONF_PROBE_SPEC ? (str4(px(ref_img, q.frame, q.x, q.y)) == expect ? 1 : 0) : -1);
             res.set(pre + "verdict", verdict);
+        }
+        // the hard-case table's rows: one per frame with probes
+        for (int f = 0; f < nframes; ++f) {
+            const FrameVerdict &v = fv[(size_t)f];
+            if (v.first < 0) continue;
+            const std::string pre = "hard.f" + std::to_string(f) + ".";
+            const bool undefined = v.n_spec == 0 && probes[(size_t)v.first].kind == CONF_PROBE_RANGE;
+            const bool bit_exact = res.integer("f" + std::to_string(f) + ".cmp.pass") == 1 &&
+                                   res.integer("f" + std::to_string(f) + ".cmp.diff_pixels") == 0 &&
+                                   res.integer("f" + std::to_string(f) + ".cmp.depth_diff_pixels") == 0;
+            auto word = [&](bool ok) { return std::string(ok ? (undefined ? "ok (undefined)" : "pass") : "FAIL"); };
+            res.set(pre + "probe", v.first);
+            res.set(pre + "probes", v.n);
+            res.set(pre + "mesa", v.mesa ? "ok" : "FAIL");
+            res.set(pre + "default", bit_exact && v.dflt ? "pass" : "FAIL");
+            res.set(pre + "spec", word(v.spec));
+            res.set(pre + "exact", word(v.exact));
         }
         res.set("spec.probes", (long long)probes.size());
         res.set("spec.spec_ok", n_spec_ok);
         res.set("spec.exact_ok", n_exact_ok);
+        res.set("spec.exact_tol", kExactTol);
         res.set("spec.deviating", n_dev);
         res.set("spec.deviation_seen", n_dev_seen);
         res.set("spec.control_bad", n_ctrl_bad);
+        res.set("spec.range_probes", n_range);
+        res.set("spec.count_probes", n_count);
         res.set("spec.perturb", o.spec_perturb);
-        if (probes.empty()) spec_err = "no probes in " + ref.dir + "/probes.txt";
-        std::string spec_reason = spec_err;
+        std::string spec_reason;
+        if (probes.empty()) spec_reason = "no probes in " + ref.dir + "/probes.txt";
+        for (const std::string *e : {&spec_err, &exact_err})
+            if (!e->empty()) spec_reason += (spec_reason.empty() ? "" : "; ") + *e;
         for (const std::string &p : spec_problems) spec_reason += (spec_reason.empty() ? "" : "; ") + p;
         const bool spec_pass = spec_reason.empty();
         res.set("spec.status", spec_pass ? "pass" : "FAIL");
@@ -697,12 +865,13 @@ int main(int argc, char **argv) {
         spec_line = "spec mode: " + std::to_string(n_spec_ok) + "/" + std::to_string(probes.size()) +
                     " probes = spec equations (Mesa deviates at " + std::to_string(n_dev_seen) + "/" +
                     std::to_string(n_dev) + "), exact " + std::to_string(n_exact_ok) + "/" + std::to_string(probes.size());
+        if (n_range || n_count)
+            spec_line += " (" + std::to_string(n_range) + " undefined, " + std::to_string(n_count) + " coverage counts)";
         if (!spec_pass) {
             std::string short_reason = spec_reason.size() > 600 ? spec_reason.substr(0, 597) + "..." : spec_reason;
-            problems.push_back("Mesa-deviates check: " + short_reason);
+            problems.push_back("probe check: " + short_reason);
         }
     }
-
     const Stats &t = acc.total;
     std::string status;
     if (!problems.empty() || !frames_pass) status = "FAIL";

@@ -445,6 +445,67 @@ int main(int argc, char **argv) {
          "read small time ratios with care. Status: bit-exact = no pixel and no "
          "depth value differs; within = differences inside the scene's declared tolerance (reason given).</p>\n";
 
+    // ---- the hard-case table: one row per frame of every hard_* / dev_* scene with probes ----
+    // (conf_check's hard.f<N>.* keys: the frame's first probe is the representative one; the
+    // verdicts cover all of the frame's probes; default = bit-exact with llvmpipe)
+    struct HardRow {
+        std::string scene, frame, what, kind, mesa, spec_says, dflt, spec, exact, v_mesa, v_dflt, v_spec, v_exact;
+    };
+    std::vector<HardRow> hard_rows;
+    int n_hard_fail = 0;
+    for (const Scene &s : scenes) {
+        if (s.stale || !(s.name.rfind("hard_", 0) == 0 || s.name.rfind("dev_", 0) == 0)) continue;
+        for (int f = 0; f < s.frames; ++f) {
+            const std::string pre = "hard.f" + std::to_string(f) + ".";
+            if (!s.r.has(pre + "probe")) continue;
+            const std::string pp = "probe." + s.r.get(pre + "probe") + ".";
+            HardRow h;
+            h.scene = s.name;
+            h.frame = std::to_string(f);
+            h.what = s.r.get(pp + "what");
+            h.kind = s.r.get(pp + "kind");
+            h.mesa = s.r.get(pp + "mesa");
+            h.spec_says = s.r.get(pp + "equations");
+            if (h.kind == "spec" && s.r.integer(pp + "mesa_agrees") == 0) h.mesa += " (deviates)";
+            h.dflt = s.r.get(pp + "fixedgl");
+            h.spec = s.r.get(pp + "spec");
+            h.exact = s.r.get(pp + "exact");
+            h.v_mesa = s.r.get(pre + "mesa");
+            h.v_dflt = s.r.get(pre + "default");
+            h.v_spec = s.r.get(pre + "spec");
+            h.v_exact = s.r.get(pre + "exact");
+            if (h.v_dflt == "FAIL" || h.v_spec == "FAIL" || h.v_exact == "FAIL" || h.v_mesa == "FAIL") ++n_hard_fail;
+            hard_rows.push_back(h);
+        }
+    }
+    const std::string hard_summary = "hard cases: " + std::to_string(hard_rows.size()) + " frames with probes, " +
+                                     std::to_string(hard_rows.size() - (size_t)n_hard_fail) + " pass in every mode, " +
+                                     std::to_string(n_hard_fail) + " fail";
+    if (!hard_rows.empty()) {
+        auto vcell = [&](const std::string &v) {
+            const char *c = v == "FAIL" ? "fail" : v.rfind("ok (", 0) == 0 ? "within" : "exact";
+            return std::string("<td class=\"l ") + c + "\">" + esc(v) + "</td>";
+        };
+        h << "<h2 id=\"hard-cases\">Hard cases</h2><p class=\"note\">" << esc(hard_summary)
+          << ". One row per frame of the hard-case and Mesa-deviates scenes; the values are those of the frame's first "
+             "probe (all of the frame's probes are in the scene's section). <b>default</b> gates on bit-exactness with "
+             "llvmpipe (and, at undefined / count / depth probes, the same rule as the others); <b>spec</b> gates on the "
+             "spec's value where it is defined (RNE to 8 bits, exact); <b>exact</b> gates within "
+          << "1 step of it; where the spec leaves the result undefined every side gates "
+             "only on no crash, the reference's GL errors, determinism and the stated envelope (&ldquo;ok "
+             "(undefined)&rdquo;).</p>\n<table class=\"list\"><tr><th class=\"l\">case</th><th class=\"l\">scene / frame</th>"
+             "<th class=\"l\">OSMesa llvmpipe</th><th class=\"l\">spec says</th><th class=\"l\">fixedgl default</th>"
+             "<th class=\"l\">fixedgl spec</th><th class=\"l\">fixedgl exact</th><th>OSMesa</th><th>default</th><th>spec</th>"
+             "<th>exact</th></tr>\n";
+        for (const HardRow &r : hard_rows)
+            h << "<tr><td class=\"l\">" << esc(r.what) << "</td><td class=\"l\"><a href=\"#" << esc(r.scene) << "\">"
+              << esc(r.scene) << "</a> f" << r.frame << "</td><td class=\"l\">" << esc(r.mesa) << "</td><td class=\"l\">"
+              << esc(r.spec_says) << "</td><td class=\"l\">" << esc(r.dflt) << "</td><td class=\"l\">" << esc(r.spec)
+              << "</td><td class=\"l\">" << esc(r.exact) << "</td>" << vcell(r.v_mesa) << vcell(r.v_dflt) << vcell(r.v_spec)
+              << vcell(r.v_exact) << "</tr>\n";
+        h << "</table>\n";
+    }
+
     // per-group counts (scenes.list keeps each group's scenes together)
     struct GroupInfo {
         int n = 0, exact = 0, within = 0, fail = 0, other = 0;
@@ -685,6 +746,17 @@ int main(int argc, char **argv) {
     menv("OSMesa softpipe (second opinion)", senv, "sp.");
     menv(label.c_str(), fenv, "fgl.");
     if (env) m << "\nMesa version: **" << mesa_version(env->r.get("ref.gl_version")) << "**.\n";
+    if (!hard_rows.empty()) {
+        m << "\n## Hard cases\n\n" << hard_summary << ". One row per frame of the hard-case and Mesa-deviates scenes, at "
+             "the frame's first probe. default gates on bit-exactness with llvmpipe; spec on the spec's value where defined "
+             "(exact); exact within 1 step; undefined results gate only on no crash, the reference's GL errors, "
+             "determinism and the stated envelope.\n\n| case | scene / frame | OSMesa llvmpipe | spec says | fixedgl default | "
+             "fixedgl spec | fixedgl exact | OSMesa | default | spec | exact |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (const HardRow &r : hard_rows)
+            m << "| " << md(r.what) << " | [" << r.scene << "](#" << r.scene << ") f" << r.frame << " | " << md(r.mesa) << " | "
+              << md(r.spec_says) << " | " << md(r.dflt) << " | " << md(r.spec) << " | " << md(r.exact) << " | " << r.v_mesa
+              << " | " << r.v_dflt << " | " << r.v_spec << " | " << r.v_exact << " |\n";
+    }
     m << "\n## Scenes\n\n| scene | status | size | tol | max Δ | px differing | px over | coverage | PSNR | depth max Δ | ms "
       << label << " | ms llvmpipe | ratio | ms softpipe | softpipe vs llvmpipe |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -783,6 +855,7 @@ int main(int argc, char **argv) {
         s.set("side", side);
         s.set("summary", summary);
         s.set("deviation_summary", dev_summary);
+        s.set("hard_summary", hard_summary);
         s.set("oiio_scenes", n_oiio);
         s.set("oiio_disagree", n_oiio_bad);
         s.set("deviation_scenes", n_dev);
@@ -796,7 +869,8 @@ int main(int argc, char **argv) {
     std::string where = fs::absolute(fs::path(out) / "index.html").lexically_normal().string();
     if (side == "none")
         std::printf("conformance: fixedgl side NOT BUILT (no CMake target fixedgl_osmesa); reference rendered only\n");
-    std::printf("conformance: %s\nconformance: %s\nconformance: report %s\n", summary.c_str(), dev_summary.c_str(), where.c_str());
+    std::printf("conformance: %s\nconformance: %s\nconformance: %s\nconformance: report %s\n", summary.c_str(), dev_summary.c_str(),
+                hard_summary.c_str(), where.c_str());
     if (n_oiio_bad) {
         std::printf("conformance: OIIO cross-check FAILED for %d of %d scenes (see above)\n", n_oiio_bad, n_oiio);
         return 1;

@@ -92,6 +92,13 @@ GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
 }
 
 GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width, GLsizei height) {
+  // OSMesaMakeCurrent(NULL, NULL, ...) releases the calling thread's context, as in Mesa (how a
+  // program hands a context over to another thread).
+  if (!ctx && !buffer) {
+    if (tlsCurrent) fgl::Context::releaseCurrent();
+    tlsCurrent = nullptr;
+    return GL_TRUE;
+  }
   if (!ctx || !buffer || width < 1 || height < 1 || width > 16384 || height > 16384) return GL_FALSE;
   if (type != GL_UNSIGNED_BYTE) {
     std::fprintf(stderr, "fixedgl: OSMesaMakeCurrent: only GL_UNSIGNED_BYTE buffers are supported\n");

@@ -1,5 +1,7 @@
 #include "vertex/vertex_processor.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "lighting/reference_math.hpp"
@@ -37,7 +39,18 @@ void lightVertices(const DerivedState& d, const RawVertex* in, int count, Proces
       std::memcpy(nrm, t, sizeof(t));
     }
     if (d.normalize) {
-      const float len = refmath::rsq(refmath::dot3s(nrm, nrm));
+      float len2 = refmath::dot3s(nrm, nrm);
+      // Spec mode: the unit normal exists for every nonzero finite normal, but its squared length
+      // underflows (|n| < ~1e-19) or overflows (|n| > ~1e19) in float; divide by the largest
+      // component first (exact in direction) so such normals still normalise.
+      if (d.mode == Mode::Spec && !(len2 >= 1.17549435e-38f && len2 <= 3.40282347e38f)) {
+        const float m = std::max(std::fabs(nrm[0]), std::max(std::fabs(nrm[1]), std::fabs(nrm[2])));
+        if (m > 0.0f && m <= 3.40282347e38f) {
+          for (float& c : nrm) c = c / m;
+          len2 = refmath::dot3s(nrm, nrm);
+        }
+      }
+      const float len = refmath::rsq(len2);
       for (float& c : nrm) c = c * len;
     } else if (d.scaleNormals) {
       for (float& c : nrm) c = c * d.normalScale;
