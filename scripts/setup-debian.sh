@@ -4,8 +4,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git python3
   libosmesa6-dev libgl-dev libglu1-mesa-dev mesa-common-dev khronos-api
-  libglfw3-dev libglm-dev libopenimageio-dev zlib1g-dev
-  libglut-dev
+  libglfw3-dev libx11-dev libxrandr-dev libglm-dev libopenimageio-dev zlib1g-dev
+  libglut-dev libglew-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
   clang libclang-rt-14-dev

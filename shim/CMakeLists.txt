@@ -15,8 +15,9 @@ add_library(fixedgl_gl_entry OBJECT gl/gl_entry_points.cpp gl/gl_entry_lists.cpp
 target_include_directories(fixedgl_gl_entry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gl)
 target_link_libraries(fixedgl_gl_entry PRIVATE fixedgl_internal)
 
-add_library(fixedgl_gl SHARED $<TARGET_OBJECTS:fixedgl_gl_entry>)
-target_link_libraries(fixedgl_gl PRIVATE fixedgl)
+# glX* (glXGetProcAddress[ARB] and failing GLX stubs) only in libGL.so.1, as with the reference.
+add_library(fixedgl_gl SHARED $<TARGET_OBJECTS:fixedgl_gl_entry> gl/glx_entry_points.cpp)
+target_link_libraries(fixedgl_gl PRIVATE fixedgl ${CMAKE_DL_LIBS})
 set_target_properties(fixedgl_gl PROPERTIES OUTPUT_NAME GL VERSION 1.0.0 SOVERSION 1
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
 
@@ -31,3 +32,7 @@ add_custom_command(TARGET fixedgl_gl POST_BUILD
   VERBATIM)
 
 add_subdirectory(glut)
+
+# Install into the private lib/fixedgl folder (cmake/FixedglInstall.cmake, tools/README.md).
+include(GNUInstallDirs)
+install(TARGETS fixedgl_gl fixedgl_osmesa EXPORT fixedglTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fixedgl)

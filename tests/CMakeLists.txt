@@ -28,7 +28,8 @@ endif()
 # fixedgl against the real Mesa in one process (both libOSMesa dlopen'ed RTLD_LOCAL).
 if(SYSTEM_OSMESA)
   add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp
-    differential/point_colour_test.cpp differential/gl_api.cpp)
+    differential/point_colour_test.cpp
+    differential/gl_api.cpp)
   target_compile_definitions(differential_test PRIVATE
     FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"
     MESA_OSMESA_PATH="/usr/lib/x86_64-linux-gnu/libOSMesa.so.8")
@@ -62,6 +63,8 @@ if(SYSTEM_OSMESA)
   endforeach()
 endif()
 add_subdirectory(programs)
+# Debian's libGLU and the glX/extension surface on fixedgl's libGL, against Mesa.
+add_subdirectory(glu)
 
 # Reliability: determinism of rendered bytes and a replay of the fuzz seed corpus.
 add_subdirectory(fuzz)

@@ -9,6 +9,22 @@
 # Mesa with the same GLUT code (shapes, fonts). See README.md.
 find_package(ZLIB REQUIRED)
 
+# The window back end (FIXEDGL_GLUT_BACKEND=window): GLFW with no client API,
+# frames put with Xlib. Only libglut links GLFW and X11; without them the GLUT
+# builds with a stub that refuses window mode with a message (exit 2).
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(FIXEDGL_GLUT_GLFW IMPORTED_TARGET glfw3 x11)
+  pkg_check_modules(FIXEDGL_GLUT_X11 IMPORTED_TARGET x11)
+endif()
+if(FIXEDGL_GLUT_GLFW_FOUND)
+  set(FIXEDGL_GLUT_WINDOW_SRC src/glut_window_backend_glfw.cpp)
+else()
+  message(WARNING "shim/glut: glfw3/x11 not found (Debian: libglfw3-dev libx11-dev libxrandr-dev): "
+                  "no window back end")
+  set(FIXEDGL_GLUT_WINDOW_SRC src/glut_window_backend_none.cpp)
+endif()
+
 add_library(fixedgl_glut_core OBJECT
   src/glut_callbacks.cpp
   src/glut_fonts.cpp
@@ -19,14 +35,21 @@ add_library(fixedgl_glut_core OBJECT
   src/glut_misc.cpp
   src/glut_shapes.cpp
   src/glut_teapot.cpp
-  src/glut_window.cpp)
+  src/glut_window.cpp
+  ${FIXEDGL_GLUT_WINDOW_SRC})
 target_include_directories(fixedgl_glut_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fixedgl_glut_core PRIVATE ZLIB::ZLIB)
+set(FIXEDGL_GLUT_WINDOW_LIBS "")
+if(FIXEDGL_GLUT_GLFW_FOUND)
+  # SYSTEM: GLFW's and Xlib's headers are not held to this project's warnings.
+  target_include_directories(fixedgl_glut_core SYSTEM PRIVATE ${FIXEDGL_GLUT_GLFW_INCLUDE_DIRS})
+  set(FIXEDGL_GLUT_WINDOW_LIBS PkgConfig::FIXEDGL_GLUT_GLFW)
+endif()
 
 set(FIXEDGL_GLUT_MAP ${CMAKE_CURRENT_SOURCE_DIR}/src/libglut.map)
 
 add_library(fixedgl_glut SHARED $<TARGET_OBJECTS:fixedgl_glut_core>)
-target_link_libraries(fixedgl_glut PRIVATE fixedgl_osmesa ZLIB::ZLIB ${CMAKE_DL_LIBS})
+target_link_libraries(fixedgl_glut PRIVATE fixedgl_osmesa ZLIB::ZLIB ${FIXEDGL_GLUT_WINDOW_LIBS} ${CMAKE_DL_LIBS})
 target_link_options(fixedgl_glut PRIVATE "LINKER:--version-script=${FIXEDGL_GLUT_MAP}")
 set_target_properties(fixedgl_glut PROPERTIES OUTPUT_NAME glut VERSION 3.12.0 SOVERSION 3
   LINK_DEPENDS ${FIXEDGL_GLUT_MAP} BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
@@ -44,7 +67,8 @@ if(FIXEDGL_SYSTEM_OSMESA)
   set(FIXEDGL_MESA_LIB_DIR ${FIXEDGL_LIB_DIR}/mesa)
 
   add_library(fixedgl_glut_mesa SHARED $<TARGET_OBJECTS:fixedgl_glut_core>)
-  target_link_libraries(fixedgl_glut_mesa PRIVATE ${FIXEDGL_SYSTEM_OSMESA} ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  target_link_libraries(fixedgl_glut_mesa PRIVATE ${FIXEDGL_SYSTEM_OSMESA} ZLIB::ZLIB ${FIXEDGL_GLUT_WINDOW_LIBS}
+    ${CMAKE_DL_LIBS})
   target_link_options(fixedgl_glut_mesa PRIVATE "LINKER:--version-script=${FIXEDGL_GLUT_MAP}"
     "LINKER:--disable-new-dtags")
   set_target_properties(fixedgl_glut_mesa PROPERTIES OUTPUT_NAME glut VERSION 3.12.0 SOVERSION 3
@@ -81,6 +105,21 @@ else()
   message(WARNING "shim/glut: OpenImageIO (libopenimageio-dev) not found: no frame check/compare tool")
 endif()
 
+# The window back end's test driver: finds, drives and photographs X windows.
+if(FIXEDGL_GLUT_GLFW_FOUND)
+  add_executable(fixedgl_glut_xtool tools/glut_xtool.cpp)
+  target_link_libraries(fixedgl_glut_xtool PRIVATE PkgConfig::FIXEDGL_GLUT_X11 ZLIB::ZLIB)
+endif()
+
 if(FIXEDGL_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# Install into the private lib/fixedgl folder, the Mesa side into lib/fixedgl/mesa
+# (cmake/FixedglInstall.cmake, tools/README.md).
+include(GNUInstallDirs)
+install(TARGETS fixedgl_glut EXPORT fixedglTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fixedgl)
+if(TARGET fixedgl_glut_mesa)
+  install(TARGETS fixedgl_glut_mesa fixedgl_mesa_GL fixedgl_mesa_OpenGL
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fixedgl/mesa NAMELINK_SKIP)
 endif()

@@ -17,13 +17,15 @@ if(TARGET fixedgl_glut_frames)
   set(FIXEDGL_PROGRAMS_TOOL $<TARGET_FILE:fixedgl_glut_frames>)
 endif()
 
-# fixedgl_program(NAME FRAMES [EVENTS file] [BLANK_BEFORE k])
+# fixedgl_program(NAME FRAMES [EVENTS file] [BLANK_BEFORE k] [LIBS lib...] [FIXEDGL_ONLY])
+#   LIBS: more libraries, linked before -lGL (e.g. GLEW); FIXEDGL_ONLY: no Mesa run
+#   (for programs whose checks are about fixedgl's own libGL, not pixels).
 function(fixedgl_program name frames)
-  cmake_parse_arguments(P "" "EVENTS;BLANK_BEFORE" "" ${ARGN})
+  cmake_parse_arguments(P "FIXEDGL_ONLY" "EVENTS;BLANK_BEFORE" "LIBS" ${ARGN})
   add_executable(prog_${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.c)
   set_target_properties(prog_${name} PROPERTIES OUTPUT_NAME ${name}
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  target_link_libraries(prog_${name} PRIVATE fixedgl_gl ${FIXEDGL_PROGRAMS_GLU} fixedgl_glut m)
+  target_link_libraries(prog_${name} PRIVATE ${P_LIBS} fixedgl_gl ${FIXEDGL_PROGRAMS_GLU} fixedgl_glut m)
   set(events "")
   if(P_EVENTS)
     set(events -DEVENTS=${CMAKE_CURRENT_LIST_DIR}/${P_EVENTS})
@@ -37,7 +39,7 @@ function(fixedgl_program name frames)
             -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL} -P ${FIXEDGL_PROGRAMS_DRIVER})
   set_tests_properties(glut_program_${name} PROPERTIES LABELS "glut;programs" TIMEOUT 120
     FIXTURES_SETUP glut_frames_fixedgl_${name})
-  if(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames)
+  if(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames AND NOT P_FIXEDGL_ONLY)
     add_test(NAME glut_program_${name}_mesa
       COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_${name}> -DOUT=${FIXEDGL_PROGRAMS_OUT}/mesa/${name}
               -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL}
@@ -64,6 +66,29 @@ fixedgl_program(shapes 3)
 fixedgl_program(planet 7 EVENTS planet.events)
 fixedgl_program(click_points 7 EVENTS click_points.events)
 fixedgl_program(subwindows 4)
+fixedgl_program(cube 2)
+fixedgl_program(model_transforms 5 EVENTS model_transforms.events)
+fixedgl_program(material_grid 2)
+fixedgl_program(color_material 5 EVENTS color_material.events)
+fixedgl_program(teapot_materials 4)
+fixedgl_program(scene 4 EVENTS scene.events)
+fixedgl_program(projected_shadow 6)
+fixedgl_program(subdivided_sphere 6 EVENTS subdivided_sphere.events)
+fixedgl_program(clip_planes 5)
+fixedgl_program(lines_stipple 2)
+fixedgl_program(glu_quadrics 4)
+
+# A GLEW program (-lGLEW -lGL -lglut): GLEW loads against fixedgl's libGL (it
+# needs glXGetProcAddressARB, glXQueryVersion, glXGetClientString) and glewInit
+# does not crash; the program checks the GLEW_* flags against GL_VERSION and
+# GL_EXTENSIONS itself. fixedgl only: GLEW's answers depend on the GL's strings,
+# which differ from Mesa's by design.
+find_library(FIXEDGL_PROGRAMS_GLEW NAMES GLEW)
+if(FIXEDGL_PROGRAMS_GLEW)
+  fixedgl_program(glew_init 2 LIBS ${FIXEDGL_PROGRAMS_GLEW} FIXEDGL_ONLY)
+else()
+  message(WARNING "tests/programs: libGLEW not found (Debian: libglew-dev); glew_init disabled")
+endif()
 
 # Bitmap text needs glRasterPos/glBitmap. Until fixedgl's libGL exports them the
 # program cannot link against it; it is then built against the Mesa stub only,
@@ -131,3 +156,6 @@ if(TARGET glut_api_test)
     set_tests_properties(glut_api_mesa PROPERTIES LABELS "unit;glut;mesa" TIMEOUT 60)
   endif()
 endif()
+
+# The GLUT's window back end (Xvfb screenshots and X input; shim/glut/tests).
+include(${FIXEDGL_GLUT_TESTS_DIR}/window_tests.cmake)

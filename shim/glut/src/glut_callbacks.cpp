@@ -84,7 +84,7 @@ void glutTimerFunc(unsigned int msecs, void (*cb)(int), int value) {
   requireInit("glutTimerFunc");
   State& s = state();
   Timer t;
-  t.due = s.nowMs + msecs;
+  t.due = elapsedMs() + msecs;
   t.seq = s.timerSeq++;
   t.cb.set(cb);
   t.value = value;
@@ -94,7 +94,7 @@ void glutTimerFuncUcall(unsigned int msecs, void (*cb)(int, void*), int value, v
   requireInit("glutTimerFuncUcall");
   State& s = state();
   Timer t;
-  t.due = s.nowMs + msecs;
+  t.due = elapsedMs() + msecs;
   t.seq = s.timerSeq++;
   t.cb.set(cb, data);
   t.value = value;

@@ -1,14 +1,18 @@
-// Headless configuration (environment), the event script parser and the PNG writer.
+// GLUT configuration (environment), the event script parser and the PNG writer.
 //
-//   FIXEDGL_GLUT_BACKEND   headless (default) | window (not available yet)
-//   FIXEDGL_GLUT_FRAMES    frames to run, then exit(0) (default 1)
+//   FIXEDGL_GLUT_BACKEND   headless (default) | window (real X11 windows through GLFW, real clock)
+//   FIXEDGL_GLUT_FRAMES    frames to run, then exit(0) (default 1; window mode: no limit)
 //   FIXEDGL_GLUT_OUTPUT    folder for frame_NNNN.png (created; unset: frames are not written)
 //   FIXEDGL_GLUT_SIZE      WxH: the size of every top-level window (overrides the program)
-//   FIXEDGL_GLUT_SCREEN    WxH: the screen (glutGet(GLUT_SCREEN_*), glutFullScreen); default 1920x1080
-//   FIXEDGL_GLUT_FRAME_MS  virtual milliseconds per frame (default 16)
+//   FIXEDGL_GLUT_SCREEN    WxH: the screen (glutGet(GLUT_SCREEN_*), glutFullScreen); default
+//                          1920x1080, window mode: the X screen's
+//   FIXEDGL_GLUT_FRAME_MS  milliseconds per frame (default 16): virtual time headless; in window
+//                          mode the real length of a frame when FRAMES or OUTPUT is set
 //   FIXEDGL_GLUT_PNG       rgb (default) | rgba
 //   FIXEDGL_GLUT_EVENTS    event script file (see README.md)
 //   FIXEDGL_GLUT_QUIET     set: no note on stderr when FIXEDGL_GLUT_OUTPUT is unset
+//
+// The window back end itself is glut_window_backend_glfw.cpp; its main loop is in glut_loop.cpp.
 #include <zlib.h>
 
 #include <algorithm>
@@ -23,6 +27,7 @@
 #include <sstream>
 
 #include "glut_internal.hpp"
+#include "glut_window_backend.hpp"
 
 namespace fglut {
 
@@ -290,20 +295,25 @@ void loadHeadlessConfig() {
   if (const char* b = env("FIXEDGL_GLUT_BACKEND")) {
     std::string v = lower(b);
     if (v == "window")
-      configError("FIXEDGL_GLUT_BACKEND=window: the window back end is not available yet; use headless");
-    if (v != "headless") configError("FIXEDGL_GLUT_BACKEND='%s': expected 'headless' or 'window'", b);
+      c.window = true;
+    else if (v != "headless")
+      configError("FIXEDGL_GLUT_BACKEND='%s': expected 'headless' or 'window'", b);
   }
-  if (const char* v = env("FIXEDGL_GLUT_FRAMES"))
+  if (const char* v = env("FIXEDGL_GLUT_FRAMES")) {
     if (!parseInt(v, 1, 10000000, &c.frames))
       configError("FIXEDGL_GLUT_FRAMES='%s': expected a whole number of frames >= 1", v);
+    c.framesSet = true;
+  }
   if (const char* v = env("FIXEDGL_GLUT_FRAME_MS"))
     if (!parseInt(v, 0, 3600000, &c.frameMs))
       configError("FIXEDGL_GLUT_FRAME_MS='%s': expected a whole number of milliseconds >= 0", v);
   if (const char* v = env("FIXEDGL_GLUT_SIZE"))
     if (!parseSize(v, &c.sizeW, &c.sizeH)) configError("FIXEDGL_GLUT_SIZE='%s': expected WIDTHxHEIGHT, e.g. 640x480", v);
-  if (const char* v = env("FIXEDGL_GLUT_SCREEN"))
+  if (const char* v = env("FIXEDGL_GLUT_SCREEN")) {
     if (!parseSize(v, &c.screenW, &c.screenH))
       configError("FIXEDGL_GLUT_SCREEN='%s': expected WIDTHxHEIGHT, e.g. 1920x1080", v);
+    c.screenSet = true;
+  }
   if (const char* v = env("FIXEDGL_GLUT_PNG")) {
     std::string p = lower(v);
     if (p == "rgba")
@@ -325,18 +335,20 @@ void loadHeadlessConfig() {
     std::fclose(f);
     std::remove(probe.c_str());
   }
-  if (c.output.empty() && !env("FIXEDGL_GLUT_QUIET"))
+  if (c.output.empty() && !c.window && !env("FIXEDGL_GLUT_QUIET"))
     std::fprintf(stderr, "fixedgl glut: headless run of %d frame(s); set FIXEDGL_GLUT_OUTPUT=DIR to save them as PNG\n",
                  c.frames);
   if (const char* v = env("FIXEDGL_GLUT_EVENTS")) {
     parseScript(v, c.events);
     for (const ScriptEvent& e : c.events)
-      if (e.frame >= c.frames) {
+      if ((!c.window || c.framesSet) && e.frame >= c.frames) {
         std::fprintf(stderr, "fixedgl glut: note: %s:%d: frame %d is past the last frame (%d); not delivered\n", v, e.line,
                      e.frame, c.frames - 1);
         break;
       }
   }
+  // Last, so that a bad setting is reported before a missing display.
+  if (c.window) wsys::init();
 }
 
 // ---------------------------------------------------------------- PNG writer

@@ -233,7 +233,7 @@ int glutGet(GLenum what) {
   State& s = state();
   switch (what) {
     case GLUT_INIT_STATE: return s.initialised;
-    case GLUT_ELAPSED_TIME: return static_cast<int>(s.nowMs);
+    case GLUT_ELAPSED_TIME: return static_cast<int>(elapsedMs());  // real time in window mode
     case GLUT_VERSION: return 30400;
     default: break;
   }

@@ -126,13 +126,17 @@ struct ScriptEvent {
   enum Kind { Key, KeyUp, Special, SpecialUp, Mouse, Motion, Passive, Reshape, Entry, Menu, Wheel, Close } kind = Key;
   int modifiers = 0;
   int code = 0;       // key / special key / button / entry state / wheel direction
+  int wheel = 0;      // Wheel: 0 vertical, 1 horizontal
   int state = 0;      // GLUT_DOWN / GLUT_UP
   int x = -1, y = -1; // -1: the last pointer position
   std::vector<int> path;  // menu entry path (1-based)
 };
 
 struct HeadlessConfig {
+  bool window = false;      // FIXEDGL_GLUT_BACKEND=window: real windows, real clock
   int frames = 1;
+  bool framesSet = false;   // FIXEDGL_GLUT_FRAMES given (window mode: otherwise no limit)
+  bool screenSet = false;   // FIXEDGL_GLUT_SCREEN given (window mode: otherwise the X screen's)
   std::string output;  // empty: frames are rendered but not written
   int sizeW = 0, sizeH = 0;  // 0: the program's own size
   int screenW = 1920, screenH = 1080;
@@ -208,6 +212,7 @@ void destroyWindow(Window* w);
 void loadHeadlessConfig();  // from the environment; exits with a message on bad values
 void runFrame(bool withIdle);  // one frame of the main loop (glutMainLoop: with idle)
 void present(Window* w);    // glutSwapBuffers
+long long elapsedMs();      // GLUT_ELAPSED_TIME: the virtual clock, or the real one in window mode
 [[noreturn]] void finishRun();  // budget reached: exit(0)
 bool writePng(const std::string& path, int width, int height, const uint8_t* rgbaTopDown, bool alpha, std::string* err);
 

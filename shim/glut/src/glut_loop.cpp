@@ -13,14 +13,25 @@
 //      since a glFlush inside libGL cannot be intercepted), with sub-windows
 //      composited, written as FIXEDGL_GLUT_OUTPUT/frame_NNNN.png.
 // After FIXEDGL_GLUT_FRAMES frames the process exits with status 0.
+//
+// Window mode (FIXEDGL_GLUT_BACKEND=window) runs the same steps per iteration
+// with the real clock: step 1 also delivers what the window system queued
+// (glut_window_backend_glfw.cpp), step 5 also shows single-buffered windows
+// (double-buffered ones are shown at glutSwapBuffers). Between iterations the
+// loop sleeps in the window system until an event, the next timer, or, when
+// FIXEDGL_GLUT_FRAMES, _OUTPUT or _EVENTS is set ("paced"), the end of the
+// FIXEDGL_GLUT_FRAME_MS frame; without those it runs as freeglut does (no
+// frame limit, no sleep while an idle callback or a redisplay is pending).
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "glut_internal.hpp"
+#include "glut_window_backend.hpp"
 
 namespace fglut {
 
@@ -83,7 +94,7 @@ void applyWindowWork() {
   (void)s;
 }
 
-void closeWindowByScript(Window* w) {
+void closeWindowByScript(Window* w) {  // also the window manager's close in window mode
   State& s = state();
   if (w->cb.wmClose) deliver(w, -1, [&] { w->cb.wmClose(); });
   if (s.actionOnWindowClose == GLUT_ACTION_EXIT) finishRun();
@@ -127,12 +138,9 @@ bool selectMenu(Window* w, const ScriptEvent& e) {
   return true;
 }
 
-void deliverScriptEvent(const ScriptEvent& e) {
+// One input event to window w, at the pointer position already in state().
+void deliverInput(Window* w, const ScriptEvent& e) {
   State& s = state();
-  Window* w = eventWindow();
-  if (!w) return;
-  if (e.x >= 0) s.pointerX = e.x;
-  if (e.y >= 0) s.pointerY = e.y;
   const int x = s.pointerX, y = s.pointerY;
   const int mods = e.modifiers;
   auto& cb = w->cb;
@@ -163,9 +171,9 @@ void deliverScriptEvent(const ScriptEvent& e) {
     }
     case ScriptEvent::Wheel:
       if (cb.mouseWheel) {
-        deliver(w, mods, [&] { cb.mouseWheel(0, e.code, x, y); });
+        deliver(w, mods, [&] { cb.mouseWheel(e.wheel, e.code, x, y); });
       } else if (cb.mouse) {
-        const int button = e.code > 0 ? 3 : 4;
+        const int button = 3 + 2 * e.wheel + (e.code > 0 ? 0 : 1);  // X11's buttons 4/5 (6/7), as freeglut
         deliver(w, mods, [&] { cb.mouse(button, GLUT_DOWN, x, y); });
         if (Window* again = windowById(w->id); again && again->cb.mouse)
           deliver(again, mods, [&] { again->cb.mouse(button, GLUT_UP, x, y); });
@@ -187,6 +195,7 @@ void deliverScriptEvent(const ScriptEvent& e) {
         w->needReshape = true;
       }
       w->fullscreen = false;
+      if (wsys::active()) wsys::setSize(w, e.code, e.state);  // the real window follows
       break;
     case ScriptEvent::Entry:
       if (cb.entry) deliver(w, -1, [&] { cb.entry(e.code); });
@@ -199,6 +208,15 @@ void deliverScriptEvent(const ScriptEvent& e) {
       closeWindowByScript(w);
       break;
   }
+}
+
+void deliverScriptEvent(const ScriptEvent& e) {
+  State& s = state();
+  Window* w = eventWindow();
+  if (!w) return;
+  if (e.x >= 0) s.pointerX = e.x;
+  if (e.y >= 0) s.pointerY = e.y;
+  deliverInput(w, e);
 }
 
 void fireTimers() {
@@ -267,6 +285,13 @@ void composeImage(Window* w, std::vector<uint8_t>& out) {
   }
 }
 
+bool hasSingleBuffered(Window* w) {
+  if (!(w->mode & GLUT_DOUBLE)) return true;
+  for (int id : w->children)
+    if (Window* c = windowById(id); c && c->visible && hasSingleBuffered(c)) return true;
+  return false;
+}
+
 void captureFrame() {
   State& s = state();
   const HeadlessConfig& cfg = s.headless;
@@ -276,6 +301,9 @@ void captureFrame() {
     if (w->parent || !w->visible) continue;
     std::vector<uint8_t> img;
     composeImage(w, img);
+    // Single-buffered drawing is shown here, at the end of the frame that drew it
+    // (a glFlush inside libGL cannot be seen); double-buffered at glutSwapBuffers.
+    if (wsys::active() && hasSingleBuffered(w)) wsys::present(w, img);
     if (cfg.output.empty()) continue;
     // Flip to top-down for the PNG.
     std::vector<uint8_t> top(img.size());
@@ -296,26 +324,171 @@ void captureFrame() {
   if (prevBound && windowById(prevBound->id) == prevBound) bindWindow(prevBound);
 }
 
+bool frameLimited() {
+  const HeadlessConfig& c = state().headless;
+  return !c.window || c.framesSet;
+}
+
+// Window mode with a frame budget, an output folder or a script: frames are
+// FIXEDGL_GLUT_FRAME_MS of real time each, so runs end and scripts line up.
+bool paced() {
+  const HeadlessConfig& c = state().headless;
+  return c.window && (c.framesSet || !c.output.empty() || !c.events.empty());
+}
+
 void endFrame() {
   State& s = state();
   captureFrame();
-  if (s.frame + 1 >= s.headless.frames) finishRun();
-  s.frame++;
-  s.nowMs = static_cast<long long>(s.frame) * s.headless.frameMs;
+  if (frameLimited() && s.frame + 1 >= s.headless.frames) finishRun();
+  if (s.frame < INT_MAX - 1) s.frame++;  // window mode without a budget may run for ever
+  s.nowMs = s.headless.window ? wsys::elapsedMs() : static_cast<long long>(s.frame) * s.headless.frameMs;
+}
+
+// ------------------------------------------------------------ window mode input
+long long g_frameStart = 0;  // real ms at the start of the current frame (window mode)
+int g_grabWindow = 0;        // the window a held button was pressed in (X11's implicit grab)
+
+void absoluteOrigin(Window* w, int* x, int* y) {
+  *x = *y = 0;
+  for (Window* p = w; p && p->parent; p = p->parent) {
+    *x += p->x;
+    *y += p->y;
+  }
+}
+
+// The deepest visible sub-window of top under (x, y); x, y become its coordinates.
+Window* windowAt(Window* top, int* x, int* y) {
+  Window* w = top;
+  for (;;) {
+    Window* hit = nullptr;
+    for (auto it = w->children.rbegin(); it != w->children.rend() && !hit; ++it) {
+      Window* c = windowById(*it);
+      if (c && c->visible && *x >= c->x && *x < c->x + c->width && *y >= c->y && *y < c->y + c->height) hit = c;
+    }
+    if (!hit) return w;
+    *x -= hit->x;
+    *y -= hit->y;
+    w = hit;
+  }
+}
+
+void routeInput(Window* top, const ScriptEvent& in) {
+  State& s = state();
+  if (in.kind == ScriptEvent::Close || in.kind == ScriptEvent::Entry) {
+    deliverInput(top, in);
+    return;
+  }
+  int x = in.x, y = in.y;
+  Window* target = nullptr;
+  Window* grab = g_grabWindow ? windowById(g_grabWindow) : nullptr;
+  const bool pointerEvent = in.kind == ScriptEvent::Mouse || in.kind == ScriptEvent::Motion;
+  if (pointerEvent && grab && grab->buttonsDown) {
+    int ox = 0, oy = 0;
+    absoluteOrigin(grab, &ox, &oy);
+    x -= ox;
+    y -= oy;
+    target = grab;
+  } else {
+    target = windowAt(top, &x, &y);
+  }
+  s.pointerX = x;
+  s.pointerY = y;
+  ScriptEvent e = in;
+  e.x = e.y = -1;
+  const int id = target->id;
+  deliverInput(target, e);
+  if (in.kind == ScriptEvent::Mouse) {
+    Window* again = windowById(id);
+    g_grabWindow = again && again->buttonsDown ? id : 0;
+  }
+}
+
+void deliverWindowSystemEvents() {
+  for (const wsys::Event& ev : wsys::takeEvents()) {
+    Window* top = windowById(ev.window);
+    if (!top || top->parent) continue;  // destroyed meanwhile
+    switch (ev.kind) {
+      case wsys::Event::Resize:
+        if (ev.a != top->width || ev.b != top->height) {
+          resizeBuffers(top, ev.a, ev.b);
+          top->needReshape = true;
+        }
+        break;
+      case wsys::Event::Move:
+        top->x = ev.a;
+        top->y = ev.b;
+        if (top->cb.position) deliver(top, -1, [&] { top->cb.position(ev.a, ev.b); });
+        break;
+      case wsys::Event::Input:
+        routeInput(top, ev.input);
+        break;
+    }
+  }
+}
+
+bool workPending() {
+  State& s = state();
+  for (auto& [id, w] : s.windows)
+    if (w->needReshape || w->requestW > 0 || !w->notifiedVisible || (w->needRedisplay && w->visible)) return true;
+  return false;
+}
+
+// Sleeps in the window system until the next iteration is due: paced, the end
+// of the frame (events arriving meanwhile wait for the next one); otherwise, if
+// the loop may block (no idle callback, nothing to redraw), until an event or
+// the next timer.
+void waitForNextFrame(bool mayBlock) {
+  State& s = state();
+  if (paced()) {
+    const long long end = g_frameStart + s.headless.frameMs;
+    for (long long now = wsys::elapsedMs(); now < end; now = wsys::elapsedMs()) wsys::pump(double(end - now));
+    return;
+  }
+  if (!mayBlock || workPending()) return;
+  if (s.timers.empty()) {
+    wsys::pump(-1);
+    return;
+  }
+  long long next = s.timers.front().due;
+  for (const Timer& t : s.timers) next = std::min(next, t.due);
+  if (const long long now = wsys::elapsedMs(); next > now) wsys::pump(double(next - now));
 }
 
 // glutMainLoopEvent's work: window work and events, timers, reshape/display.
 void processEvents() {
   State& s = state();
-  s.nowMs = static_cast<long long>(s.frame) * s.headless.frameMs;
+  if (s.headless.window) {
+    g_frameStart = wsys::elapsedMs();
+    wsys::pump(0);
+    s.nowMs = g_frameStart;
+  } else {
+    s.nowMs = static_cast<long long>(s.frame) * s.headless.frameMs;
+  }
   applyWindowWork();
+  if (s.headless.window) deliverWindowSystemEvents();
   auto& evs = s.headless.events;
   while (s.nextEvent < evs.size() && evs[s.nextEvent].frame <= s.frame) {
     const ScriptEvent e = evs[s.nextEvent++];
     if (e.frame == s.frame) deliverScriptEvent(e);
   }
+  if (s.headless.window) s.nowMs = wsys::elapsedMs();
   fireTimers();
   displayWindows();
+}
+
+// A display callback that never returns keeps the window alive: the window
+// system is still read, but only a close is acted on (nothing else can be
+// delivered without re-entering the program's callback).
+void serviceWindowsInsideDisplay() {
+  waitForNextFrame(false);
+  g_frameStart = wsys::elapsedMs();
+  wsys::pump(0);
+  for (const wsys::Event& ev : wsys::takeEvents())
+    if (ev.kind == wsys::Event::Input && ev.input.kind == ScriptEvent::Close)
+      if (Window* top = windowById(ev.window)) {
+        deliverInput(top, ev.input);
+        return;
+      }
 }
 
 }  // namespace
@@ -327,6 +500,8 @@ void runFrame(bool withIdle) {
   // glutMainLoopEvent) and still runs in the iteration that left the loop.
   if (withIdle && s.idle && !s.windows.empty()) s.idle();
   endFrame();
+  // glutMainLoopEvent never blocks (as freeglut's); glutMainLoop does when idle.
+  if (s.headless.window && !s.leaveMainLoop && !s.windows.empty()) waitForNextFrame(withIdle && !s.idle);
 }
 
 void present(Window* w) {
@@ -335,13 +510,27 @@ void present(Window* w) {
   glFinish();
   // A display callback that loops on its own (draw, swap, draw, swap, ...)
   // never returns to the main loop: each further swap ends a frame.
-  if (w->displayDepth > 0 && ++w->swapsInDisplay > 1 && !w->parent) endFrame();
+  if (w->displayDepth > 0 && ++w->swapsInDisplay > 1 && !w->parent) {
+    endFrame();
+    if (s.headless.window) serviceWindowsInsideDisplay();
+  }
   if (w->mode & GLUT_DOUBLE) {
     w->front = w->color;
     w->hasFront = true;
+    if (wsys::active()) {
+      Window* top = w;
+      while (top->parent) top = top->parent;
+      if (top->visible) {
+        std::vector<uint8_t> img;
+        composeImage(top, img);
+        wsys::present(top, img);
+        bindWindow(w);
+      }
+    }
   }
-  (void)s;
 }
+
+long long elapsedMs() { return state().headless.window ? wsys::elapsedMs() : state().nowMs; }
 
 void finishRun() {
   std::fflush(stdout);

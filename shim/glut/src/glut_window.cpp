@@ -1,6 +1,8 @@
 // Windows: each GLUT window is an OSMesa context rendering into a buffer the
 // GLUT owns (the headless "window"). Sub-windows have their own buffer and are
-// composited into their parent when a frame is captured.
+// composited into their parent when a frame is captured. In window mode each
+// top-level window also has a real window (glut_window_backend.hpp) that the
+// calls below keep in step: title, size, position, visibility, cursor.
 #include <GL/gl.h>
 
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <cstring>
 
 #include "glut_internal.hpp"
+#include "glut_window_backend.hpp"
 
 namespace fglut {
 
@@ -72,6 +75,7 @@ Window* createWindow(const char* title, Window* parent, int x, int y, int width,
   s.windows[raw->id] = std::move(w);
   if (parent) parent->children.push_back(raw->id);
   resizeBuffers(raw, width, height);
+  if (!parent && wsys::active()) wsys::createWindow(raw);
   setCurrentWindow(raw);
   return raw;
 }
@@ -107,6 +111,7 @@ void destroyWindow(Window* w) {
     OSMesaDestroyContext(w->ctx);
   }
   if (s.current == w) s.current = nullptr;
+  if (!w->parent && wsys::active()) wsys::destroyWindow(w);
   s.windows.erase(w->id);
   if (s.current) bindWindow(s.current);
 }
@@ -176,7 +181,10 @@ int glutGetWindow(void) {
 
 void glutSetWindowTitle(const char* title) {
   Window* w = requireWindow("glutSetWindowTitle");
-  if (!w->parent) w->title = title ? title : "";
+  if (!w->parent) {
+    w->title = title ? title : "";
+    if (wsys::active()) wsys::setTitle(w);
+  }
 }
 
 void glutSetIconTitle(const char* title) {
@@ -191,6 +199,7 @@ void glutReshapeWindow(int width, int height) {
   w->requestW = width;
   w->requestH = height;
   w->fullscreen = false;
+  if (!w->parent && wsys::active()) wsys::setSize(w, width, height);
 }
 
 void glutPositionWindow(int x, int y) {
@@ -202,6 +211,7 @@ void glutPositionWindow(int x, int y) {
   w->x = x;
   w->y = y;
   w->fullscreen = false;
+  if (!w->parent && wsys::active()) wsys::setPosition(w, x, y);
 }
 
 void glutShowWindow(void) {
@@ -211,17 +221,20 @@ void glutShowWindow(void) {
     w->notifiedVisible = false;
     w->needRedisplay = true;
   }
+  if (!w->parent && wsys::active()) wsys::setVisible(w, true, false);
 }
 
-void glutHideWindow(void) {
-  Window* w = requireWindow("glutHideWindow");
+static void hideWindow(Window* w, bool iconify) {
   if (w->visible) {
     w->visible = false;
     w->notifiedVisible = false;
   }
+  if (!w->parent && wsys::active()) wsys::setVisible(w, false, iconify);
 }
 
-void glutIconifyWindow(void) { glutHideWindow(); }
+void glutHideWindow(void) { hideWindow(requireWindow("glutHideWindow"), false); }
+
+void glutIconifyWindow(void) { hideWindow(requireWindow("glutIconifyWindow"), true); }
 void glutPushWindow(void) { requireWindow("glutPushWindow"); }
 void glutPopWindow(void) { requireWindow("glutPopWindow"); }
 
@@ -242,6 +255,11 @@ void glutFullScreen(void) {
   w->requestH = s.headless.sizeW > 0 ? s.headless.sizeH : s.headless.screenH;
   w->x = w->y = 0;
   w->fullscreen = true;
+  if (wsys::active()) {
+    // No window-manager full-screen state: the window is moved to 0,0 and sized to the screen.
+    wsys::setPosition(w, 0, 0);
+    wsys::setSize(w, w->requestW, w->requestH);
+  }
 }
 
 void glutLeaveFullScreen(void) {
@@ -252,6 +270,10 @@ void glutLeaveFullScreen(void) {
   w->requestW = w->savedW;
   w->requestH = w->savedH;
   w->fullscreen = false;
+  if (wsys::active()) {
+    wsys::setPosition(w, w->x, w->y);
+    wsys::setSize(w, w->requestW, w->requestH);
+  }
 }
 
 void glutFullScreenToggle(void) {
@@ -277,12 +299,26 @@ void glutSwapBuffers(void) {
 }
 
 void glutWarpPointer(int x, int y) {
-  requireWindow("glutWarpPointer");
+  Window* w = requireWindow("glutWarpPointer");
   state().pointerX = x;
   state().pointerY = y;
+  if (wsys::active()) {
+    for (; w->parent; w = w->parent) {
+      x += w->x;
+      y += w->y;
+    }
+    wsys::warpPointer(w, x, y);
+  }
 }
 
-void glutSetCursor(int cursor) { requireWindow("glutSetCursor")->cursor = cursor; }
+void glutSetCursor(int cursor) {
+  Window* w = requireWindow("glutSetCursor");
+  w->cursor = cursor;
+  if (wsys::active()) {
+    while (w->parent) w = w->parent;
+    wsys::setCursor(w, cursor);
+  }
+}
 
 void* glutGetWindowData(void) { return requireWindow("glutGetWindowData")->userData; }
 void glutSetWindowData(void* data) { requireWindow("glutSetWindowData")->userData = data; }

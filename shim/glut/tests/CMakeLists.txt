@@ -15,3 +15,8 @@ target_link_libraries(glut_shapes_test PRIVATE GTest::gtest_main)
 add_executable(glut_api_test api_test.c)
 target_link_libraries(glut_api_test PRIVATE fixedgl_gl fixedgl_glut m)
 set(FIXEDGL_GLUT_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+
+# glut_window_input: logs the callbacks real X events reach (window back end;
+# driven by window_test.sh, registered in window_tests.cmake).
+add_executable(glut_window_input window_input.c)
+target_link_libraries(glut_window_input PRIVATE fixedgl_gl fixedgl_glut)
