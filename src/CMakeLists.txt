@@ -43,3 +43,10 @@ set_target_properties(fixedgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(fixedgl_internal INTERFACE)
 target_include_directories(fixedgl_internal INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fixedgl_internal INTERFACE fixedgl)
+
+# Install into the private lib/fixedgl folder (cmake/FixedglInstall.cmake, tools/README.md).
+# install(TARGETS) stays in the directory that creates a target: only there does
+# CMake's install-time RPATH rewrite match the build RPATH.
+include(GNUInstallDirs)
+install(TARGETS fixedgl EXPORT fixedglTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/fixedgl
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
