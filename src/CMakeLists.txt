@@ -11,10 +11,13 @@ add_library(fixedgl SHARED
   core/engine_lists.cpp
   core/engine_pixels.cpp
   core/engine_query.cpp
+  core/engine_raster.cpp
   core/engine_state.cpp
   clip/clipper.cpp
   fragment/blend.cpp
   lists/display_list.cpp
+  pixels/bitmap.cpp
+  pixels/raster_pos.cpp
   lighting/host_features.cpp
   lighting/lighting.cpp
   lighting/lighting_fma.cpp

@@ -50,6 +50,7 @@ Engine::Engine(const ContextOptions& options)
 
 void Engine::attachColorBuffer(void* buffer, int width, int height, int rowLength, bool yUp) {
   flushVertices();
+  flushBitmapCache();
   width = std::clamp(width, 0, kMaxViewportDim);
   height = std::clamp(height, 0, kMaxViewportDim);
   const bool resized = width != fb_.width || height != fb_.height;
@@ -344,6 +345,7 @@ void Engine::processPendingVertices() {
 
 void Engine::drawBatch() {
   if (!fb_.valid()) return;
+  flushBitmapCache();  // bitmaps given before these vertices are drawn first
   processPendingVertices();
   const DerivedState& d = validate();
   if (d.drawsNothing) return;

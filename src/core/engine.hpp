@@ -14,6 +14,7 @@
 #include "fixedgl/context.hpp"
 #include "framebuffer/framebuffer.hpp"
 #include "lists/display_list.hpp"
+#include "pixels/bitmap.hpp"
 #include "state/gl_state.hpp"
 #include "vertex/vertex_processor.hpp"
 #include "vertex/vertex_types.hpp"
@@ -131,6 +132,11 @@ class Engine {
   void getDoublev(GLenum pname, GLdouble* out);
   const GLubyte* getString(GLenum name);
 
+  // --- raster position and bitmaps (engine_raster.cpp) ---
+  void rasterPos(float x, float y, float z, float w);
+  void windowPos(float x, float y, float z);
+  void bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove, const GLubyte* bits);
+
   // --- attribute stacks (engine_attrib.cpp) ---
   void pushAttrib(GLbitfield mask);
   void popAttrib();
@@ -228,6 +234,10 @@ class Engine {
   bool compileMaterial(GLenum face, GLenum pname, const float* params, bool vectorCall);
   void storeListAttribute(uint8_t attrib, const float* values);
   void closeListNode();
+  // Draws the bitmaps collected so far (before anything else touches the pixels).
+  void flushBitmapCache();
+  void bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+                      const GLubyte* bits, const PixelStoreModes& unpack);
   void compileArrayDraw(GLenum mode, GLsizei count, const std::function<int64_t(GLsizei)>& element,
                         bool typeValid = true);
   void executeList(GLuint name);
@@ -271,6 +281,7 @@ class Engine {
   GLbitfield popAttribState_ = 0;
   std::vector<ClientAttribEntry> clientAttribStack_;
 
+  BitmapCache bitmapCache_;
   DisplayListStore lists_;
   ListCompiler compile_;
   GLuint listBase_ = 0;

@@ -105,6 +105,7 @@ void Engine::clear(GLbitfield mask) {
     return;
   }
   flushVertices();
+  flushBitmapCache();
   if (!fb_.valid()) return;
   int x0 = 0, y0 = 0, x1 = fb_.width - 1, y1 = fb_.height - 1;  // GL rows
   if (st_.scissor.enabled) {
@@ -183,6 +184,8 @@ void Engine::pixelStore(GLenum pname, GLint value) {
 
 void Engine::readPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels) {
   if (rejectInsideBeginEnd()) return;
+  flushVertices();
+  flushBitmapCache();
   if (w < 0 || h < 0) {
     recordError(GL_INVALID_VALUE);
     return;

@@ -250,6 +250,24 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     case GL_LIST_INDEX: out.set(Kind::Int, {double(static_cast<int32_t>(e.compilingListName()))}); return true;
     case GL_LIST_MODE: out.set(Kind::Enum, {double(e.compilingListMode())}); return true;
     case GL_LIST_BASE: out.set(Kind::Int, {double(static_cast<int32_t>(e.listBaseValue()))}); return true;  // an int there too
+    case GL_CURRENT_RASTER_POSITION: {
+      const auto& r = st.current.rasterPos;
+      out.set(Kind::Float, {r[0], r[1], r[2], r[3]});
+      return true;
+    }
+    case GL_CURRENT_RASTER_POSITION_VALID: out.set(Kind::Bool, {st.current.rasterPosValid ? 1.0 : 0.0}); return true;
+    case GL_CURRENT_RASTER_DISTANCE: out.set(Kind::Float, {st.current.rasterDistance}); return true;
+    case GL_CURRENT_RASTER_COLOR: {
+      const auto& c = st.current.rasterColor;
+      out.set(Kind::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: {
+      const auto& t = st.current.rasterTexCoord;
+      out.set(Kind::Float, {t[0], t[1], t[2], t[3]});
+      return true;
+    }
+    case GL_CURRENT_RASTER_INDEX: out.set(Kind::Float, {1.0}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;
     default: return queryState(st, fb, pname, out);

@@ -90,6 +90,7 @@ void Engine::setEnabled(GLenum cap, bool on) {
   }
   if (*flag == on) return;
   beforeStateChange();
+  if (cap == GL_SCISSOR_TEST) flushBitmapCache();  // as the reference: the scissor enable applies after
   touchAttribGroups(attribGroupsOfCap(cap));
   *flag = on;
   if (cap == GL_COLOR_MATERIAL && on) updateColorMaterialFromCurrent();
@@ -584,11 +585,13 @@ void Engine::shadeModel(GLenum mode) {
 void Engine::flush() {
   if (rejectInsideBeginEnd()) return;
   flushVertices();
+  flushBitmapCache();
 }
 
 void Engine::finish() {
   if (rejectInsideBeginEnd()) return;
   flushVertices();
+  flushBitmapCache();
 }
 
 }  // namespace fgl

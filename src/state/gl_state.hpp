@@ -113,6 +113,14 @@ struct CurrentAttribs {
   Vec3 normal{0, 0, 1};
   Vec4 texCoord{0, 0, 0, 1};
   bool edgeFlag = true;
+  // The current raster position (glRasterPos, glWindowPos, glBitmap's move):
+  // window coordinates with y up, z in [0,1], w = clip w.
+  Vec4 rasterPos{0, 0, 0, 1};
+  bool rasterPosValid = true;
+  float rasterDistance = 0;
+  Vec4 rasterColor{1, 1, 1, 1};
+  Vec4 rasterSecondaryColor{0, 0, 0, 1};
+  Vec4 rasterTexCoord{0, 0, 0, 1};
 };
 
 struct RasterState {

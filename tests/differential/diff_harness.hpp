@@ -145,4 +145,64 @@ inline void sphere(GlApi& gl, int slices, int stacks, float radius) {
   }
 }
 
+// A random but valid lighting configuration, applied identically to both sides.
+struct LightingConfig {
+  uint32_t seed;
+  void apply(GlApi& gl) const {
+    std::mt19937 r(seed);
+    gl.glEnable(GL_LIGHTING);
+    const int lights = 1 + pick(r, 4);
+    for (int i = 0; i < lights; ++i) {
+      const GLenum L = GL_LIGHT0 + GLenum(pick(r, 8));
+      gl.glEnable(L);
+      const float amb[4] = {uni(r, 0, 0.3f), uni(r, 0, 0.3f), uni(r, 0, 0.3f), 1};
+      const float dif[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      const float spe[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      gl.glLightfv(L, GL_AMBIENT, amb);
+      gl.glLightfv(L, GL_DIFFUSE, dif);
+      gl.glLightfv(L, GL_SPECULAR, spe);
+      const bool positional = pick(r, 2);
+      const float pos[4] = {uni(r, -3, 3), uni(r, -3, 3), uni(r, -1, 4), positional ? uni(r, 0.5f, 2) : 0.0f};
+      gl.glLightfv(L, GL_POSITION, pos);
+      if (pick(r, 3) == 0) {
+        const float dir[3] = {-pos[0] + uni(r, -1, 1), -pos[1] + uni(r, -1, 1), -pos[2] - 4 + uni(r, -1, 1)};
+        gl.glLightfv(L, GL_SPOT_DIRECTION, dir);
+        gl.glLightf(L, GL_SPOT_CUTOFF, uni(r, 10, 90));
+        gl.glLightf(L, GL_SPOT_EXPONENT, uni(r, 0, 128));
+      }
+      if (pick(r, 3) == 0) {
+        gl.glLightf(L, GL_CONSTANT_ATTENUATION, uni(r, 0.2f, 2));
+        gl.glLightf(L, GL_LINEAR_ATTENUATION, uni(r, 0, 0.5f));
+        gl.glLightf(L, GL_QUADRATIC_ATTENUATION, uni(r, 0, 0.2f));
+      }
+    }
+    for (GLenum face : {GL_FRONT, GL_BACK}) {
+      const float a[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1)};
+      const float d[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1)};
+      const float s[4] = {uni(r, 0, 1), uni(r, 0, 1), uni(r, 0, 1), 1};
+      const float e[4] = {uni(r, 0, 0.3f), uni(r, 0, 0.3f), uni(r, 0, 0.3f), 1};
+      gl.glMaterialfv(face, GL_AMBIENT, a);
+      gl.glMaterialfv(face, GL_DIFFUSE, d);
+      gl.glMaterialfv(face, GL_SPECULAR, s);
+      gl.glMaterialfv(face, GL_EMISSION, e);
+      gl.glMaterialf(face, GL_SHININESS, pick(r, 4) == 0 ? 0.0f : uni(r, 1, 128));
+    }
+    const float ambient[4] = {uni(r, 0, 0.4f), uni(r, 0, 0.4f), uni(r, 0, 0.4f), 1};
+    gl.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    gl.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, pick(r, 2));
+    gl.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, pick(r, 2));
+    gl.glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, pick(r, 2) ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+    if (pick(r, 3) == 0) {
+      static const GLenum modes[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE};
+      static const GLenum faces[] = {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK};
+      gl.glColorMaterial(faces[pick(r, 3)], modes[pick(r, 5)]);
+      gl.glEnable(GL_COLOR_MATERIAL);
+    }
+    const int n = pick(r, 3);
+    if (n == 1) gl.glEnable(GL_NORMALIZE);
+    if (n == 2) gl.glEnable(GL_RESCALE_NORMAL);
+    if (pick(r, 2)) gl.glShadeModel(GL_FLAT);
+  }
+};
+
 }  // namespace fgl::diff

@@ -137,7 +137,13 @@
   X(void, glPushAttrib, GLbitfield)                                                      \
   X(void, glPopAttrib)                                                                   \
   X(void, glPushClientAttrib, GLbitfield)                                                \
-  X(void, glPopClientAttrib)
+  X(void, glPopClientAttrib)                                                             \
+  X(void, glRasterPos3f, GLfloat, GLfloat, GLfloat)                                      \
+  X(void, glRasterPos4f, GLfloat, GLfloat, GLfloat, GLfloat)                             \
+  X(void, glRasterPos2i, GLint, GLint)                                                   \
+  X(void, glWindowPos2i, GLint, GLint)                                                   \
+  X(void, glWindowPos3f, GLfloat, GLfloat, GLfloat)                                      \
+  X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)
 
 namespace fgl::diff {
 

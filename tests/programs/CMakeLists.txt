@@ -90,36 +90,8 @@ else()
   message(WARNING "tests/programs: libGLEW not found (Debian: libglew-dev); glew_init disabled")
 endif()
 
-# Bitmap text needs glRasterPos/glBitmap. Until fixedgl's libGL exports them the
-# program cannot link against it; it is then built against the Mesa stub only,
-# to check the bitmap fonts on the real GL.
-file(GLOB_RECURSE _fixedgl_gl_sources ${PROJECT_SOURCE_DIR}/shim/gl/*)
-set(_fixedgl_has_rasterpos FALSE)
-set(_fixedgl_has_bitmap FALSE)
-foreach(f IN LISTS _fixedgl_gl_sources)
-  file(STRINGS ${f} _hits REGEX "glRasterPos2i")
-  if(_hits)
-    set(_fixedgl_has_rasterpos TRUE)
-  endif()
-  file(STRINGS ${f} _hits REGEX "glBitmap")
-  if(_hits)
-    set(_fixedgl_has_bitmap TRUE)
-  endif()
-endforeach()
-if(_fixedgl_has_rasterpos AND _fixedgl_has_bitmap)
-  fixedgl_program(bitmap_text 2)
-elseif(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames)
-  add_executable(prog_bitmap_text_mesa ${CMAKE_CURRENT_LIST_DIR}/bitmap_text.c)
-  set_target_properties(prog_bitmap_text_mesa PROPERTIES OUTPUT_NAME bitmap_text_mesa
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  target_link_libraries(prog_bitmap_text_mesa PRIVATE fixedgl_mesa_GL ${FIXEDGL_PROGRAMS_GLU} fixedgl_glut_mesa
-    ${FIXEDGL_SYSTEM_OSMESA} m)
-  add_test(NAME glut_program_bitmap_text_mesa_only
-    COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_bitmap_text_mesa> -DOUT=${FIXEDGL_PROGRAMS_OUT}/mesa/bitmap_text
-            -DFRAMES=2 -DTOOL=${FIXEDGL_PROGRAMS_TOOL} -DMESA_LIB_DIR=${FIXEDGL_LIB_DIR}/mesa
-            -P ${FIXEDGL_PROGRAMS_DRIVER})
-  set_tests_properties(glut_program_bitmap_text_mesa_only PROPERTIES LABELS "glut;programs;mesa" TIMEOUT 120)
-endif()
+# Bitmap text (glutBitmapCharacter: glRasterPos + glBitmap).
+fixedgl_program(bitmap_text 2)
 
 # The headless back end's error handling: bad settings stop the program with a
 # clear message and a non-zero exit (2).

@@ -1,0 +1,61 @@
+// gl* entry points of the raster position and bitmaps.
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "gl_current.hpp"
+
+extern "C" {
+
+#define FGL_RASTERPOS_FAMILY(suffix, T)                                                                   \
+  GLAPI void GLAPIENTRY glRasterPos2##suffix(T x, T y) {                                                \
+    FGL_CTX(glRasterPos2##suffix);                                                                      \
+    ctx->rasterPos(float(x), float(y), 0.0f, 1.0f);                                                     \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glRasterPos3##suffix(T x, T y, T z) {                                           \
+    FGL_CTX(glRasterPos3##suffix);                                                                      \
+    ctx->rasterPos(float(x), float(y), float(z), 1.0f);                                                 \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glRasterPos4##suffix(T x, T y, T z, T w) {                                      \
+    FGL_CTX(glRasterPos4##suffix);                                                                      \
+    ctx->rasterPos(float(x), float(y), float(z), float(w));                                             \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glRasterPos2##suffix##v(const T* v) {                                           \
+    FGL_CTX(glRasterPos2##suffix##v);                                                                   \
+    ctx->rasterPos(float(v[0]), float(v[1]), 0.0f, 1.0f);                                               \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glRasterPos3##suffix##v(const T* v) {                                           \
+    FGL_CTX(glRasterPos3##suffix##v);                                                                   \
+    ctx->rasterPos(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                        \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glRasterPos4##suffix##v(const T* v) {                                           \
+    FGL_CTX(glRasterPos4##suffix##v);                                                                   \
+    ctx->rasterPos(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                                 \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glWindowPos2##suffix(T x, T y) {                                                \
+    FGL_CTX(glWindowPos2##suffix);                                                                      \
+    ctx->windowPos(float(x), float(y), 0.0f);                                                           \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glWindowPos3##suffix(T x, T y, T z) {                                           \
+    FGL_CTX(glWindowPos3##suffix);                                                                      \
+    ctx->windowPos(float(x), float(y), float(z));                                                       \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glWindowPos2##suffix##v(const T* v) {                                           \
+    FGL_CTX(glWindowPos2##suffix##v);                                                                   \
+    ctx->windowPos(float(v[0]), float(v[1]), 0.0f);                                                     \
+  }                                                                                                     \
+  GLAPI void GLAPIENTRY glWindowPos3##suffix##v(const T* v) {                                           \
+    FGL_CTX(glWindowPos3##suffix##v);                                                                   \
+    ctx->windowPos(float(v[0]), float(v[1]), float(v[2]));                                              \
+  }
+FGL_RASTERPOS_FAMILY(s, GLshort)
+FGL_RASTERPOS_FAMILY(i, GLint)
+FGL_RASTERPOS_FAMILY(f, GLfloat)
+FGL_RASTERPOS_FAMILY(d, GLdouble)
+
+GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+                               GLfloat ymove, const GLubyte* bitmap) {
+  FGL_CTX(glBitmap);
+  ctx->bitmap(width, height, xorig, yorig, xmove, ymove, bitmap);
+}
+
+}  // extern "C"

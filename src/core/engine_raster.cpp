@@ -1,0 +1,82 @@
+// glRasterPos, glWindowPos and glBitmap.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "pixels/bitmap.hpp"
+#include "pixels/raster_pos.hpp"
+
+namespace fgl {
+
+void Engine::rasterPos(float x, float y, float z, float w) {
+  FGL_COMPILED(rasterPos(x, y, z, w));
+  if (rejectInsideBeginEnd()) return;
+  flushVertices();
+  touchAttribGroups(GL_CURRENT_BIT);
+  const float obj[4] = {x, y, z, w};
+  computeRasterPos(st_, mode_, obj);
+}
+
+void Engine::windowPos(float x, float y, float z) {
+  FGL_COMPILED(windowPos(x, y, z));
+  if (rejectInsideBeginEnd()) return;
+  flushVertices();
+  touchAttribGroups(GL_CURRENT_BIT);
+  windowRasterPos(st_, x, y, z);
+}
+
+void Engine::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+                    const GLubyte* bits) {
+  if (compile_.active) {
+    // The image is unpacked now, under the current unpack modes (a copy).
+    const PixelStoreModes unpack = st_.unpack;
+    std::shared_ptr<std::vector<uint8_t>> copy;
+    if (width > 0 && height > 0 && bits) {
+      const BitmapImage image(bits, width, height, unpack);
+      copy = std::make_shared<std::vector<uint8_t>>(bits, bits + image.byteSize());
+    }
+    if (!recordCompiled([=](Engine& e) {
+          e.bitmapUnpacked(width, height, xorig, yorig, xmove, ymove, copy ? copy->data() : nullptr, unpack);
+        }))
+      return;
+  }
+  bitmapUnpacked(width, height, xorig, yorig, xmove, ymove, bits, st_.unpack);
+}
+
+void Engine::bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
+                            const GLubyte* bits, const PixelStoreModes& unpack) {
+  if (rejectInsideBeginEnd()) return;
+  flushVertices();
+  if (width < 0 || height < 0) return recordError(GL_INVALID_VALUE);
+  CurrentAttribs& cur = st_.current;
+  if (!cur.rasterPosValid) return;
+  if (width > 0 && height > 0 && bits && fb_.valid()) {
+    // The reference truncates after a small bias (SGI's behaviour, for its conformance tests).
+    const float epsilon = 0.0001f;
+    const float fx = std::floor(cur.rasterPos[0] + epsilon - xorig);
+    const float fy = std::floor(cur.rasterPos[1] + epsilon - yorig);
+    if (std::isfinite(fx) && std::isfinite(fy) && std::fabs(fx) < 1e9f && std::fabs(fy) < 1e9f) {
+      const BitmapImage image(bits, width, height, unpack);
+      const int x = static_cast<int>(fx), y = static_cast<int>(fy);
+      if (!bitmapCache_.add(image, width, height, x, y, cur.rasterColor, cur.rasterPos[2])) {
+        flushBitmapCache();
+        if (!bitmapCache_.add(image, width, height, x, y, cur.rasterColor, cur.rasterPos[2])) {
+          const DerivedState& d = validate();  // too big for the cache: drawn at once
+          if (!d.drawsNothing) drawBitmap(image, width, height, x, y, cur.rasterColor, cur.rasterPos[2], d, fb_);
+        }
+      }
+    }
+  }
+  cur.rasterPos[0] = cur.rasterPos[0] + xmove;
+  cur.rasterPos[1] = cur.rasterPos[1] + ymove;
+  touchAttribGroups(GL_CURRENT_BIT);
+}
+
+void Engine::flushBitmapCache() {
+  if (bitmapCache_.empty()) return;
+  bitmapCache_.flush(validate(), fb_);
+}
+
+}  // namespace fgl
