@@ -28,7 +28,7 @@ endif()
 # fixedgl against the real Mesa in one process (both libOSMesa dlopen'ed RTLD_LOCAL).
 if(SYSTEM_OSMESA)
   add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp
-    differential/point_colour_test.cpp differential/raster_pos_test.cpp
+    differential/point_colour_test.cpp differential/raster_pos_test.cpp differential/logic_op_test.cpp
     differential/gl_api.cpp)
   target_compile_definitions(differential_test PRIVATE
     FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"

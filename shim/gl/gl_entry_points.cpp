@@ -290,6 +290,7 @@ GLAPI void GLAPIENTRY glClearStencil(GLint s) { FGL_CTX(glClearStencil); ctx->cl
 GLAPI void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) { FGL_CTX(glColorMask); ctx->colorMask(r != 0, g != 0, b != 0, a != 0); }
 GLAPI void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref) { FGL_CTX(glAlphaFunc); ctx->alphaFunc(func, ref); }
 GLAPI void GLAPIENTRY glBlendFunc(GLenum s, GLenum d) { FGL_CTX(glBlendFunc); ctx->blendFunc(s, d); }
+GLAPI void GLAPIENTRY glLogicOp(GLenum opcode) { FGL_CTX(glLogicOp); ctx->logicOp(opcode); }
 GLAPI void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) { FGL_CTX(glStencilFunc); ctx->stencilFunc(func, ref, mask); }
 GLAPI void GLAPIENTRY glStencilOp(GLenum f, GLenum zf, GLenum zp) { FGL_CTX(glStencilOp); ctx->stencilOp(f, zf, zp); }
 GLAPI void GLAPIENTRY glStencilMask(GLuint mask) { FGL_CTX(glStencilMask); ctx->stencilMask(mask); }

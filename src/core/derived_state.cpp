@@ -301,6 +301,11 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   fs.alphaRef = st.color.alphaRef;
   fs.alphaRef8 = refmath::floatToUnorm8(st.color.alphaRef);
   fs.blend = st.color.blendEnabled && !(st.color.blendSrc == GL_ONE && st.color.blendDst == GL_ZERO);
+  fs.logicOpEnabled = st.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(GL_COLOR_LOGIC_OP))] &&
+                      st.color.logicOp != GL_COPY;
+  fs.logicOp = st.color.logicOp;
+  if (fs.logicOpEnabled || st.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(GL_COLOR_LOGIC_OP))])
+    fs.blend = fs.logicOpEnabled;  // a logic op disables blending (GL_COPY: plain writes)
   fs.blendSrc = st.color.blendSrc;
   fs.blendDst = st.color.blendDst;
   for (int c = 0; c < 4; ++c) fs.blendColor8[c] = refmath::floatToUnorm8(st.color.blendColor[static_cast<size_t>(c)]);

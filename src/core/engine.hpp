@@ -116,6 +116,7 @@ class Engine {
   void colorMask(bool r, bool g, bool b, bool a);
   void alphaFunc(GLenum func, float ref);
   void blendFunc(GLenum src, GLenum dst);
+  void logicOp(GLenum opcode);
   void stencilFunc(GLenum func, GLint ref, GLuint mask);
   void stencilOp(GLenum fail, GLenum zfail, GLenum zpass);
   void stencilMask(GLuint mask);

@@ -268,6 +268,7 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
       return true;
     }
     case GL_CURRENT_RASTER_INDEX: out.set(Kind::Float, {1.0}); return true;
+    case GL_LOGIC_OP_MODE: out.set(Kind::Enum, {double(st.color.logicOp)}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;
     default: return queryState(st, fb, pname, out);
@@ -330,7 +331,7 @@ const GLubyte* Engine::getString(GLenum name) {
   static const char* kVendor = "fixedgl";
   static const char* kRenderer = "fixedgl (software GL 1.x fixed function)";
   // GL 1.1 is the API surface; the parts not rendered yet are named so the string tells the truth.
-  static const char* kVersion = "1.1 fixedgl 0.1 (not yet: texturing, fog, display lists, accumulation, evaluators, selection)";
+  static const char* kVersion = "1.1 fixedgl 0.2 (not yet: texturing, fog, accumulation, evaluators, selection, feedback, pixel drawing and copying, polygon stipple)";
   static const char* kExtensions = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>(kVendor);

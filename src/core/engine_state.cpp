@@ -582,6 +582,15 @@ void Engine::shadeModel(GLenum mode) {
   st_.lighting.shadeModel = mode;
 }
 
+void Engine::logicOp(GLenum opcode) {
+  FGL_COMPILED(logicOp(opcode));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
+  if (rejectInsideBeginEnd()) return;
+  if (opcode < GL_CLEAR || opcode > GL_SET) return recordError(GL_INVALID_ENUM);
+  beforeStateChange();
+  st_.color.logicOp = opcode;
+}
+
 void Engine::flush() {
   if (rejectInsideBeginEnd()) return;
   flushVertices();

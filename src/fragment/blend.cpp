@@ -38,7 +38,33 @@ uint32_t scaled(uint32_t value, uint32_t f) {
 
 }  // namespace
 
+// glLogicOp on the buffer's 8-bit values.
+uint8_t logicOp(GLenum op, uint8_t s, uint8_t d) {
+  switch (op) {
+    case GL_CLEAR: return 0;
+    case GL_AND: return s & d;
+    case GL_AND_REVERSE: return s & static_cast<uint8_t>(~d);
+    case GL_COPY: return s;
+    case GL_AND_INVERTED: return static_cast<uint8_t>(~s) & d;
+    case GL_NOOP: return d;
+    case GL_XOR: return s ^ d;
+    case GL_OR: return s | d;
+    case GL_NOR: return static_cast<uint8_t>(~(s | d));
+    case GL_EQUIV: return static_cast<uint8_t>(~(s ^ d));
+    case GL_INVERT: return static_cast<uint8_t>(~d);
+    case GL_OR_REVERSE: return s | static_cast<uint8_t>(~d);
+    case GL_COPY_INVERTED: return static_cast<uint8_t>(~s);
+    case GL_OR_INVERTED: return static_cast<uint8_t>(~s) | d;
+    case GL_NAND: return static_cast<uint8_t>(~(s & d));
+    default: return 0xff;  // GL_SET
+  }
+}
+
 void blendPixel(const FragmentState& fs, const uint8_t src[4], uint8_t dst[4]) {
+  if (fs.logicOpEnabled) {
+    for (int c = 0; c < 4; ++c) dst[c] = logicOp(fs.logicOp, src[c], dst[c]);
+    return;
+  }
   uint8_t out[4];
   for (int c = 0; c < 4; ++c) {
     const uint32_t s = scaled(src[c], factor(fs.blendSrc, c, src, dst, fs.blendColor8));

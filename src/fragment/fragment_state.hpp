@@ -27,6 +27,8 @@ struct FragmentState {
   uint32_t stencilRef8 = 0;  // reference clamped to the 8 stencil bits
   uint32_t stencilValueMask = 0xff, stencilWriteMask = 0xff;
   GLenum stencilFailOp = GL_KEEP, stencilDepthFailOp = GL_KEEP, stencilPassOp = GL_KEEP;
+  bool logicOpEnabled = false;  // replaces blending (the kernels route it through blendPixel)
+  GLenum logicOp = GL_COPY;
   bool colorSum = false;                  // add the secondary colour (separate specular)
   // Drawable region in the Y-down pixel space: framebuffer ∩ scissor, inclusive.
   int xmin = 0, ymin = 0, xmax = -1, ymax = -1;

@@ -162,6 +162,7 @@ struct ColorState {
   std::array<bool, 4> writeMask{true, true, true, true};
   Vec4 clearColor{0, 0, 0, 0};
   Vec4 blendColor{0, 0, 0, 0};
+  GLenum logicOp = GL_COPY;  // applied instead of blending while GL_COLOR_LOGIC_OP is enabled
   bool dither = true;
   bool operator==(const ColorState&) const = default;
 };

@@ -143,7 +143,8 @@
   X(void, glRasterPos2i, GLint, GLint)                                                   \
   X(void, glWindowPos2i, GLint, GLint)                                                   \
   X(void, glWindowPos3f, GLfloat, GLfloat, GLfloat)                                      \
-  X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*)
+  X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) \
+  X(void, glLogicOp, GLenum)
 
 namespace fgl::diff {
 
