@@ -58,4 +58,7 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
   ctx->bitmap(width, height, xorig, yorig, xmove, ymove, bitmap);
 }
 
+GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask) { FGL_CTX(glPolygonStipple); ctx->polygonStipple(mask); }
+GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) { FGL_CTX(glGetPolygonStipple); ctx->getPolygonStipple(mask); }
+
 }  // extern "C"

@@ -339,8 +339,11 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   d.lineStipple = rs.lineStippleEnabled;
   d.unfilled = d.polygonModeFront != GL_FILL || d.polygonModeBack != GL_FILL;
   d.offsetAny = rs.offsetFill || rs.offsetLine || rs.offsetPoint;
-  d.drawModuleTwoSideOffset = d.unfilled || rs.pointSmooth || rs.lineSmooth || rs.lineStippleEnabled;
-  d.trianglesNeedPipeline = d.unfilled || (d.drawModuleTwoSideOffset && (d.offsetAny || d.twoSideColors));
+  const bool polygonStipple = st.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(GL_POLYGON_STIPPLE))];
+  d.drawModuleTwoSideOffset =
+      d.unfilled || rs.pointSmooth || rs.lineSmooth || rs.lineStippleEnabled || polygonStipple;
+  d.trianglesNeedPipeline =
+      d.unfilled || polygonStipple || (d.drawModuleTwoSideOffset && (d.offsetAny || d.twoSideColors));
   d.linesNeedPipeline = rs.lineStippleEnabled;
   d.point = raster::PointState{};
   d.point.size = rs.pointSize;

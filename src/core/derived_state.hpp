@@ -75,6 +75,9 @@ struct DerivedState {
   // colour selection and polygon offset, with the float determinant.
   bool drawModuleTwoSideOffset = false;
   bool trianglesNeedPipeline = false;  // even when nothing is clipped
+  // Polygon stipple in the pixel stage's y-down rows (null: off); the engine
+  // owns the rows (they depend on the height when the pattern was first used).
+  const uint32_t* polygonStipple = nullptr;
   bool linesNeedPipeline = false;
   bool offsetAny = false;
   raster::PointState point;

@@ -108,6 +108,7 @@ std::string Engine::pipelineKey() { return validate().key.toString(); }
 const DerivedState& Engine::validate() {
   if (!derivedValid_) {
     computeDerivedState(st_, fb_, mode_, derived_);
+    updatePolygonStipple();
     derived_.specialisedKernels = specialisedKernels_;
     derivedValid_ = true;
   }

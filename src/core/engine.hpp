@@ -137,6 +137,8 @@ class Engine {
   void rasterPos(float x, float y, float z, float w);
   void windowPos(float x, float y, float z);
   void bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove, const GLubyte* bits);
+  void polygonStipple(const GLubyte* mask);
+  void getPolygonStipple(GLubyte* mask);
 
   // --- attribute stacks (engine_attrib.cpp) ---
   void pushAttrib(GLbitfield mask);
@@ -235,6 +237,9 @@ class Engine {
   bool compileMaterial(GLenum face, GLenum pname, const float* params, bool vectorCall);
   void storeListAttribute(uint8_t attrib, const float* values);
   void closeListNode();
+  // The reference turns the stipple into y-down rows when a draw first sees a
+  // new pattern, with the drawable height of that moment.
+  void updatePolygonStipple();
   // Draws the bitmaps collected so far (before anything else touches the pixels).
   void flushBitmapCache();
   void bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
@@ -283,6 +288,9 @@ class Engine {
   std::vector<ClientAttribEntry> clientAttribStack_;
 
   BitmapCache bitmapCache_;
+  std::array<uint32_t, 32> uploadedStipple_{};
+  std::array<uint32_t, 32> stippleRows_{};
+  bool stippleUploaded_ = false;
   DisplayListStore lists_;
   ListCompiler compile_;
   GLuint listBase_ = 0;

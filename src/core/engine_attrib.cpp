@@ -162,6 +162,7 @@ void Engine::popAttrib() {
     r.offsetFill = s.raster.offsetFill;
     copyTracked(st_, s, {GL_POLYGON_STIPPLE});
   }
+  if (m & GL_POLYGON_STIPPLE_BIT) st_.raster.polygonStipple = s.raster.polygonStipple;
   if (m & GL_SCISSOR_BIT) st_.scissor = s.scissor;
   if (m & GL_STENCIL_BUFFER_BIT) st_.stencil = s.stencil;
   if (m & GL_TRANSFORM_BIT) {

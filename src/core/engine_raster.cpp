@@ -1,5 +1,6 @@
 // glRasterPos, glWindowPos and glBitmap.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -72,6 +73,71 @@ void Engine::bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yo
   cur.rasterPos[0] = cur.rasterPos[0] + xmove;
   cur.rasterPos[1] = cur.rasterPos[1] + ymove;
   touchAttribGroups(GL_CURRENT_BIT);
+}
+
+void Engine::polygonStipple(const GLubyte* mask) {
+  if (compile_.active) {
+    // Unpacked now (a copy), under the current unpack modes.
+    std::array<uint32_t, 32> rows = st_.raster.polygonStipple;
+    if (mask) {
+      const BitmapImage image(mask, 32, 32, st_.unpack);
+      for (int j = 0; j < 32; ++j) {
+        uint32_t r = 0;
+        for (int i = 0; i < 32; ++i) r |= image.bit(i, j) ? 0x80000000u >> i : 0u;
+        rows[static_cast<size_t>(j)] = r;
+      }
+    }
+    const bool haveMask = mask != nullptr;
+    if (!recordCompiled([rows, haveMask](Engine& e) {
+          if (e.rejectInsideBeginEnd() || !haveMask) return;
+          e.flushVertices();
+          e.touchAttribGroups(GL_POLYGON_STIPPLE_BIT);
+          e.st_.raster.polygonStipple = rows;
+          e.markDirty();
+        }))
+      return;
+  }
+  if (rejectInsideBeginEnd()) return;
+  if (!mask) return;
+  beforeStateChange();
+  touchAttribGroups(GL_POLYGON_STIPPLE_BIT);
+  const BitmapImage image(mask, 32, 32, st_.unpack);
+  for (int j = 0; j < 32; ++j) {
+    uint32_t r = 0;
+    for (int i = 0; i < 32; ++i) r |= image.bit(i, j) ? 0x80000000u >> i : 0u;
+    st_.raster.polygonStipple[static_cast<size_t>(j)] = r;
+  }
+}
+
+void Engine::getPolygonStipple(GLubyte* mask) {
+  if (rejectInsideBeginEnd() || !mask) return;
+  // Packed as a 32x32 GL_BITMAP image under the pack modes.
+  const PixelStoreModes& p = st_.pack;
+  const int rowBits = p.rowLength > 0 ? p.rowLength : 32;
+  const int align = std::max(1, p.alignment);
+  const int stride = ((rowBits + 7) / 8 + align - 1) / align * align;
+  for (int j = 0; j < 32; ++j) {
+    for (int i = 0; i < 32; ++i) {
+      const int bitIndex = p.skipPixels + i;
+      GLubyte& byte = mask[static_cast<size_t>(j + p.skipRows) * static_cast<size_t>(stride) + static_cast<size_t>(bitIndex / 8)];
+      const int shift = p.lsbFirst ? bitIndex % 8 : 7 - bitIndex % 8;
+      const bool on = (st_.raster.polygonStipple[static_cast<size_t>(j)] << i) & 0x80000000u;
+      byte = static_cast<GLubyte>(on ? byte | (1u << shift) : byte & ~(1u << shift));
+    }
+  }
+}
+
+void Engine::updatePolygonStipple() {
+  const bool reference = mode_ == Mode::Reference;
+  if (!stippleUploaded_ || st_.raster.polygonStipple != uploadedStipple_ || !reference) {
+    uploadedStipple_ = st_.raster.polygonStipple;
+    stippleUploaded_ = true;
+    const int height = fb_.height;
+    for (int i = 0; i < 32; ++i)
+      stippleRows_[static_cast<size_t>(i)] = uploadedStipple_[static_cast<size_t>((height - 1 - i) & 31)];
+  }
+  const bool on = st_.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(GL_POLYGON_STIPPLE))];
+  derived_.polygonStipple = on ? stippleRows_.data() : nullptr;
 }
 
 void Engine::flushBitmapCache() {

@@ -272,6 +272,7 @@ void PrimitiveAssembler::setupAndShade(const ProcessedVertex& a, const Processed
   } else {
     ok = raster::setupTriangle(sa, sb, sc, ts, prim);
   }
+  prim.stipple = d_.polygonStipple;  // (only filled triangles get here)
   if (ok) raster::shadePrimitive(prim, d_.fragment, fb_, d_.specialisedKernels);
 }
 

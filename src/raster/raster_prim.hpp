@@ -60,6 +60,9 @@ struct RasterPrim {
   std::array<Plane, kVaryingCount> planes{};
   uint32_t perspectiveMask = 0;
   int numVaryings = kVaryingCount;  // varyings the pixel stage needs to evaluate
+  // Polygon stipple (filled polygons only): 32 rows in this y-down pixel space,
+  // bit 31 - (x % 32) of row (y % 32) keeps the fragment. Null: no stipple.
+  const uint32_t* stipple = nullptr;
 };
 
 }  // namespace fgl::raster

@@ -118,7 +118,9 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
     const float fy = static_cast<float>(py);
     uint8_t* colorRow = fb.colorAt(0, glRow);
     uint32_t* depthRow = fb.depthStencil.empty() ? nullptr : fb.depthAt(0, glRow);
+    const uint32_t stippleRow = prim.stipple ? prim.stipple[py & 31] : 0xffffffffu;
     for (int px = xl; px <= xr; ++px) {
+      if (!((stippleRow << (px & 31)) & 0x80000000u)) continue;
       const float fx = static_cast<float>(px);
 
       float var[8];

@@ -136,6 +136,13 @@ struct RasterState {
   uint16_t lineStipplePattern = 0xffff;
   float pointSize = 1;
   bool lineSmooth = false, pointSmooth = false, polygonSmooth = false;
+  // glPolygonStipple: row 0 is the bottom row; bit 31 of a row is x = 0.
+  std::array<uint32_t, 32> polygonStipple = filledStipple();
+  static std::array<uint32_t, 32> filledStipple() {
+    std::array<uint32_t, 32> rows;
+    rows.fill(0xffffffffu);
+    return rows;
+  }
   bool operator==(const RasterState&) const = default;
 };
 

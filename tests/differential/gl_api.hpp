@@ -144,7 +144,9 @@
   X(void, glWindowPos2i, GLint, GLint)                                                   \
   X(void, glWindowPos3f, GLfloat, GLfloat, GLfloat)                                      \
   X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) \
-  X(void, glLogicOp, GLenum)
+  X(void, glLogicOp, GLenum)                                                             \
+  X(void, glPolygonStipple, const GLubyte*)                                              \
+  X(void, glGetPolygonStipple, GLubyte*)
 
 namespace fgl::diff {
 
