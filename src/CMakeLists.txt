@@ -7,6 +7,7 @@ add_library(fixedgl SHARED
   core/engine.cpp
   core/engine_arrays.cpp
   core/engine_attrib.cpp
+  core/engine_fog.cpp
   core/engine_light.cpp
   core/engine_lists.cpp
   core/engine_pixels.cpp

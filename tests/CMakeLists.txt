@@ -29,7 +29,8 @@ endif()
 if(SYSTEM_OSMESA)
   add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp
     differential/point_colour_test.cpp differential/raster_pos_test.cpp differential/logic_op_test.cpp
-    differential/polygon_stipple_test.cpp
+    differential/polygon_stipple_test.cpp differential/fog_test.cpp
+    differential/vertex_format_test.cpp
     differential/gl_api.cpp)
   target_compile_definitions(differential_test PRIVATE
     FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"

@@ -2,6 +2,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include "gl_convert.hpp"
 #include "gl_current.hpp"
 
 extern "C" {
@@ -60,5 +61,33 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
 
 GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask) { FGL_CTX(glPolygonStipple); ctx->polygonStipple(mask); }
 GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) { FGL_CTX(glGetPolygonStipple); ctx->getPolygonStipple(mask); }
+
+// ------------------------------------------------------------------ fog
+GLAPI void GLAPIENTRY glFogf(GLenum pname, GLfloat param) {
+  FGL_CTX(glFogf);
+  const float p[4] = {param, 0, 0, 0};
+  ctx->fog(pname, p);
+}
+GLAPI void GLAPIENTRY glFogfv(GLenum pname, const GLfloat* params) {
+  FGL_CTX(glFogfv);
+  if (!params) return;
+  float p[4] = {params[0], 0, 0, 0};
+  if (pname == GL_FOG_COLOR)
+    for (int c = 1; c < 4; ++c) p[c] = params[c];
+  ctx->fog(pname, p);
+}
+GLAPI void GLAPIENTRY glFogi(GLenum pname, GLint param) {
+  FGL_CTX(glFogi);
+  const float p[4] = {static_cast<float>(param), 0, 0, 0};
+  ctx->fog(pname, p);
+}
+GLAPI void GLAPIENTRY glFogiv(GLenum pname, const GLint* params) {
+  FGL_CTX(glFogiv);
+  if (!params) return;
+  float p[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  if (pname == GL_FOG_COLOR)  // colours map the integer range to [-1, 1], as glColor4i does
+    for (int c = 0; c < 4; ++c) p[c] = fgl::shim::intToFloat(params[c]);
+  ctx->fog(pname, p);
+}
 
 }  // extern "C"

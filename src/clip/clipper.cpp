@@ -98,6 +98,7 @@ void Clipper::interpolate(ProcessedVertex& dst, float t, const ProcessedVertex& 
       dst.back[s][k] = lerp(t, out.back[s][k], in.back[s][k]);
     }
   for (int k = 0; k < 4; ++k) dst.texCoord[k] = lerp(t, out.texCoord[k], in.texCoord[k]);
+  dst.fog = lerp(t, out.fog, in.fog);
   dst.clipMask = 0;
   dst.edgeFlag = false;
 }

@@ -285,6 +285,22 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   fs.colorSum = separate;
   d.numVaryings = separate ? 8 : 4;
   d.perspectiveMask = separate ? 0xffu : 0x0fu;
+  const FogState& fog = st.fog;
+  d.fog = fs.fog = st.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(GL_FOG))];
+  d.fogFromDepth = fog.coordSource == 0x8452;  // GL_FRAGMENT_DEPTH
+  d.fogDistance = fog.distanceMode;
+  if (fs.fog) {
+    d.numVaryings = raster::kFog + 1;
+    d.perspectiveMask |= 1u << raster::kFog;
+    fs.fogMode = fog.mode;
+    // The reference's precomputed parameters (STATE_FOG_PARAMS_OPTIMIZED).
+    const float val = fog.end == fog.start ? 1.0f : -1.0f / (fog.end - fog.start);
+    fs.fogParams[0] = val;
+    fs.fogParams[1] = fog.end * -val;
+    fs.fogParams[2] = static_cast<float>(static_cast<double>(fog.density) * 1.4426950408889634074);  // log2(e)
+    fs.fogParams[3] = static_cast<float>(static_cast<double>(fog.density) * 1.201122408786449815);   // 1/sqrt(ln 2)
+    for (int c = 0; c < 3; ++c) fs.fogColor[c] = fog.color[static_cast<size_t>(c)];
+  }
   fs.depthTest = st.depth.testEnabled && fb.hasDepth;
   fs.depthFunc = st.depth.func;
   fs.depthWrite = st.depth.writeMask;

@@ -75,6 +75,9 @@ struct DerivedState {
   // colour selection and polygon offset, with the float determinant.
   bool drawModuleTwoSideOffset = false;
   bool trianglesNeedPipeline = false;  // even when nothing is clipped
+  bool fog = false;                    // vertices carry the fog coordinate
+  bool fogFromDepth = true;            // from the eye position (else the fog coordinate attribute, 0 here)
+  GLenum fogDistance = 0x855C;         // GL_EYE_PLANE_ABSOLUTE_NV, GL_EYE_PLANE or GL_EYE_RADIAL_NV
   // Polygon stipple in the pixel stage's y-down rows (null: off); the engine
   // owns the rows (they depend on the height when the pattern was first used).
   const uint32_t* polygonStipple = nullptr;

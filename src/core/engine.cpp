@@ -193,8 +193,18 @@ void Engine::color(float r, float g, float b, float a) {
     if (!compileAttribute(kListColor, v)) return;
   }
   if (!formatHasColor_) {
-    // Adding colour to the vertex format draws what was buffered without it first.
-    if (!inBeginEnd_ && !prims_.empty()) flushVerticesKeepFormat();
+    // Adding colour to the vertex format draws what was buffered without it
+    // first (the reference's format upgrade); inside glBegin/glEnd the open
+    // primitive stays buffered.
+    if (!inBeginEnd_ && !prims_.empty()) {
+      flushVerticesKeepFormat();
+    } else if (inBeginEnd_ && !prims_.empty()) {
+      std::vector<RawVertex> open(batch_.begin() + beginStart_, batch_.end());
+      batch_.resize(static_cast<size_t>(beginStart_));
+      flushVerticesKeepFormat();
+      batch_ = std::move(open);
+      beginStart_ = 0;
+    }
     formatHasColor_ = true;
   }
   const Vec4 c{r, g, b, a};
@@ -341,6 +351,7 @@ void Engine::processPendingVertices() {
   else
     processVertices(d, batchInputs(), batch_.data() + processedCount_, count, processed_.data() + processedCount_,
                     scratch_, specialisedKernels_);
+  if (d.fog) computeFogCoordinates(d, batch_.data() + processedCount_, count, processed_.data() + processedCount_);
   processedCount_ = batch_.size();
 }
 

@@ -117,6 +117,8 @@ class Engine {
   void alphaFunc(GLenum func, float ref);
   void blendFunc(GLenum src, GLenum dst);
   void logicOp(GLenum opcode);
+  // glFog*: params[0] (or the 4 colour components), already converted to float.
+  void fog(GLenum pname, const float* params);
   void stencilFunc(GLenum func, GLint ref, GLuint mask);
   void stencilOp(GLenum fail, GLenum zfail, GLenum zpass);
   void stencilMask(GLuint mask);

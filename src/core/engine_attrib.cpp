@@ -129,7 +129,10 @@ void Engine::popAttrib() {
                  GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4,
                  GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
                  GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_AUTO_NORMAL});
-  if (m & GL_FOG_BIT) copyTracked(st_, s, {GL_FOG});
+  if (m & GL_FOG_BIT) {
+    copyTracked(st_, s, {GL_FOG});
+    st_.fog = s.fog;
+  }
   if (m & GL_HINT_BIT) st_.hints = s.hints;
   if (m & GL_LIGHTING_BIT) {
     st_.lighting = s.lighting;

@@ -268,6 +268,18 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
       return true;
     }
     case GL_CURRENT_RASTER_INDEX: out.set(Kind::Float, {1.0}); return true;
+    case GL_FOG_MODE: out.set(Kind::Enum, {double(st.fog.mode)}); return true;
+    case GL_FOG_DENSITY: out.set(Kind::Float, {st.fog.density}); return true;
+    case GL_FOG_START: out.set(Kind::Float, {st.fog.start}); return true;
+    case GL_FOG_END: out.set(Kind::Float, {st.fog.end}); return true;
+    case GL_FOG_INDEX: out.set(Kind::Float, {st.fog.index}); return true;
+    case GL_FOG_COLOR: {
+      const auto& c = st.fog.color;
+      out.set(Kind::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    case 0x8450: out.set(Kind::Enum, {double(st.fog.coordSource)}); return true;   // GL_FOG_COORD_SRC
+    case 0x855A: out.set(Kind::Enum, {double(st.fog.distanceMode)}); return true;  // GL_FOG_DISTANCE_MODE_NV
     case GL_LOGIC_OP_MODE: out.set(Kind::Enum, {double(st.color.logicOp)}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;

@@ -61,6 +61,7 @@ void Engine::bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yo
     if (std::isfinite(fx) && std::isfinite(fy) && std::fabs(fx) < 1e9f && std::fabs(fy) < 1e9f) {
       const BitmapImage image(bits, width, height, unpack);
       const int x = static_cast<int>(fx), y = static_cast<int>(fy);
+      bitmapCache_.validated(validate());
       if (!bitmapCache_.add(image, width, height, x, y, cur.rasterColor, cur.rasterPos[2])) {
         flushBitmapCache();
         if (!bitmapCache_.add(image, width, height, x, y, cur.rasterColor, cur.rasterPos[2])) {
@@ -142,7 +143,7 @@ void Engine::updatePolygonStipple() {
 
 void Engine::flushBitmapCache() {
   if (bitmapCache_.empty()) return;
-  bitmapCache_.flush(validate(), fb_);
+  bitmapCache_.flush(fb_);
 }
 
 }  // namespace fgl

@@ -29,7 +29,14 @@ struct FragmentState {
   GLenum stencilFailOp = GL_KEEP, stencilDepthFailOp = GL_KEEP, stencilPassOp = GL_KEEP;
   bool logicOpEnabled = false;  // replaces blending (the kernels route it through blendPixel)
   GLenum logicOp = GL_COPY;
-  bool colorSum = false;                  // add the secondary colour (separate specular)
+  bool colorSum = false;
+  // Fog in the reference's fragment program: f from the interpolated |z_eye|
+  // with the precomputed parameters (linear: c*p0 + p1; exp: 2^-(c*p2);
+  // exp2: 2^-((c*p3)^2)), saturated, then rgb = fogColor*(1-f) + rgb*f.
+  bool fog = false;
+  GLenum fogMode = GL_EXP;
+  float fogParams[4]{};
+  float fogColor[3]{};                  // add the secondary colour (separate specular)
   // Drawable region in the Y-down pixel space: framebuffer ∩ scissor, inclusive.
   int xmin = 0, ymin = 0, xmax = -1, ymax = -1;
   bool drawsNothing() const { return xmax < xmin || ymax < ymin; }

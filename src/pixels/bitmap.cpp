@@ -58,6 +58,12 @@ void drawBitmap(const BitmapImage& image, int width, int height, int x, int y, c
   }
 }
 
+void BitmapCache::validated(const DerivedState& d) {
+  state_.fragment = d.fragment;
+  state_.drawsNothing = d.drawsNothing;
+  state_.specialisedKernels = d.specialisedKernels;
+}
+
 bool BitmapCache::add(const BitmapImage& image, int width, int height, int x, int y, const Vec4& color, float z) {
   if (width > kWidth || height > kHeight) return false;
   if (!empty_) {
@@ -96,9 +102,10 @@ std::vector<uint8_t> packBits(const std::vector<uint8_t>& bytes, int width, int 
 
 }  // namespace
 
-void BitmapCache::flush(const DerivedState& d, Framebuffer& fb) {
+void BitmapCache::flush(Framebuffer& fb) {
   if (empty_) return;
   empty_ = true;
+  const DerivedState& d = state_;
   if (d.drawsNothing || !fb.valid()) return;
   const std::vector<uint8_t> packed = packBits(bits_, kWidth, kHeight);
   PixelStoreModes tight;

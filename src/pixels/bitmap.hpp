@@ -36,15 +36,19 @@ void drawBitmap(const BitmapImage& image, int width, int height, int x, int y, c
 
 // The reference collects consecutive bitmaps of one colour and depth that fit
 // in a 512x32 window region and draws them as one (overlapping bits once), at
-// the next draw, clear, read, flush or scissor-enable change, with the state of
-// that moment. Fonts drawn with blending depend on it.
+// the next draw, clear, read, flush or scissor-enable change — with the
+// fragment state it had validated at the last glBitmap, not the state of that
+// moment. Fonts drawn with blending depend on it.
 class BitmapCache {
  public:
   static constexpr int kWidth = 512, kHeight = 32;
   bool empty() const { return empty_; }
   // Adds the bitmap if it fits; false: the caller must flush() and add again.
+  // Each glBitmap first validates the state; a group drawn from then on (also
+  // the one this bitmap's colour or position ends) is drawn with it.
+  void validated(const DerivedState& d);
   bool add(const BitmapImage& image, int width, int height, int x, int y, const Vec4& color, float z);
-  void flush(const DerivedState& d, Framebuffer& fb);
+  void flush(Framebuffer& fb);
   void discard() { empty_ = true; }
 
  private:
@@ -53,6 +57,7 @@ class BitmapCache {
   float zpos_ = 0;
   Vec4 color_{};
   std::vector<uint8_t> bits_;  // kWidth x kHeight, one byte per pixel, row 0 at the bottom
+  DerivedState state_;         // as validated at the last glBitmap
 };
 
 }  // namespace fgl

@@ -25,6 +25,7 @@ raster::SetupVertex toSetup(const ProcessedVertex& p, bool back) {
   std::memcpy(&s.v[raster::kColor0], colors[0], sizeof(float) * 4);
   std::memcpy(&s.v[raster::kColor1], colors[1], sizeof(float) * 4);
   std::memcpy(&s.v[raster::kTex0], p.texCoord, sizeof(float) * 4);
+  s.v[raster::kFog] = p.fog;
   return s;
 }
 

@@ -21,7 +21,8 @@ enum Varying : int {
   kColor0 = 0,      // primary colour rgba (4)
   kColor1 = 4,      // secondary colour rgb + pad (4), used with separate specular
   kTex0 = 8,        // texture coordinate strq (4)
-  kVaryingCount = 12
+  kFog = 12,        // fog coordinate (only set up while fog is on)
+  kVaryingCount = 13
 };
 
 // A vertex as primitive setup receives it: post-viewport window coordinates in

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstring>
 
+#define FGL_REFMATH_HW_FMA 1  // exp2 (fog) fuses as the kernels do
 #include "lighting/reference_math.hpp"
 #include "raster/shade_variants.hpp"
 

@@ -109,6 +109,7 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
   if (x0 > x1 || y0 > y1) return;
   // Only the colour varyings reach the framebuffer in this engine so far.
   const int numColor = colorSum ? 8 : 4;
+  const bool fogOn = fs.fog && prim.numVaryings > kFog;  // (bitmaps carry no fog coordinate)
   const uint32_t writeMask = fs.colorWriteMask;
 
   for (int py = y0; py <= y1; ++py) {
@@ -124,6 +125,7 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
       const float fx = static_cast<float>(px);
 
       float var[8];
+      float fogCoord = 0.0f;
       if (perspective) {
         const float w = evalPlane(prim.w, fx, fy);
         const float oow = 1.0f / w;
@@ -132,12 +134,31 @@ void shadeKernel(const RasterPrim& prim, const FragmentState& fs, Framebuffer& f
           if (prim.perspectiveMask & (1u << k)) a = a * oow;
           var[k] = a;
         }
+        if (fogOn) {
+          fogCoord = evalPlane(prim.planes[kFog], fx, fy);
+          if (prim.perspectiveMask & (1u << kFog)) fogCoord = fogCoord * oow;
+        }
       } else {
         for (int k = 0; k < numColor; ++k) var[k] = evalPlane(prim.planes[static_cast<size_t>(k)], fx, fy);
+        if (fogOn) fogCoord = evalPlane(prim.planes[kFog], fx, fy);
       }
       float color[4] = {var[0], var[1], var[2], var[3]};
       if (colorSum)
         for (int c = 0; c < 3; ++c) color[c] = color[c] + var[kColor1 + c];
+      if (fogOn) {
+        float f;
+        if (fs.fogMode == GL_LINEAR) {
+          f = fogCoord * fs.fogParams[0] + fs.fogParams[1];
+        } else if (fs.fogMode == GL_EXP) {
+          f = refmath::exp2Llvmpipe(-(fogCoord * fs.fogParams[2]));
+        } else {
+          const float t = fogCoord * fs.fogParams[3];
+          f = refmath::exp2Llvmpipe(-(t * t));
+        }
+        f = std::min(std::max(f, 0.0f), 1.0f);  // saturate, as min(max(f, 0), 1)
+        const float g = 1.0f - f;
+        for (int c = 0; c < 3; ++c) color[c] = fs.fogColor[c] * g + color[c] * f;
+      }
 
       if (alphaTest) {
         // llvmpipe tests alpha in the colour buffer's precision: both sides as unorm8.

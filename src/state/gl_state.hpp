@@ -208,6 +208,16 @@ struct ClientArrays {
   ClientArray index{false, 1, GL_FLOAT, 0, nullptr};
 };
 
+struct FogState {
+  GLenum mode = GL_EXP;
+  float density = 1, start = 0, end = 1, index = 0;
+  Vec4 color{0, 0, 0, 0};  // clamped to [0,1] as the reference keeps it for a fixed-point buffer
+  Vec4 colorUnclamped{0, 0, 0, 0};
+  GLenum coordSource = 0x8452;  // GL_FRAGMENT_DEPTH (GL_FOG_COORDINATE 0x8451: the fog coordinate attribute, 0 here)
+  GLenum distanceMode = 0x855C;  // GL_EYE_PLANE_ABSOLUTE_NV (GL_EYE_RADIAL_NV 0x855B, GL_EYE_PLANE)
+  bool operator==(const FogState&) const = default;
+};
+
 struct HintState {
   GLenum perspectiveCorrection = GL_DONT_CARE, pointSmooth = GL_DONT_CARE, lineSmooth = GL_DONT_CARE,
          polygonSmooth = GL_DONT_CARE, fog = GL_DONT_CARE;
@@ -252,6 +262,7 @@ struct GLState {
   PixelStoreModes pack, unpack;
   ClientArrays arrays;
   HintState hints;
+  FogState fog;
   TrackedCaps trackedCaps;
   bool clampVertexColor = true;  // reference default (GL_CLAMP_VERTEX_COLOR)
 };

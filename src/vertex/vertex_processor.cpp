@@ -126,4 +126,32 @@ void processVertices(const DerivedState& d, const BatchInputs& inputs, const Raw
   }
 }
 
+void computeFogCoordinates(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out) {
+  // |z_eye|: the z of the eye position when lighting computed it (a column
+  // transform), else a DP4 of the position with the modelview's third row.
+  // Radial distance: 1/rsq(dot3(eye, eye)) from the full eye position.
+  const float* m = d.modelview;
+  const bool radial = d.fogDistance == 0x855B;  // GL_EYE_RADIAL_NV
+  const bool fromEye = (d.lighting && d.needEyePosition) || radial;
+  for (int v = 0; v < count; ++v) {
+    const float* p = in[v].position;
+    if (!d.fogFromDepth) {
+      out[v].fog = 0.0f;  // |fog coordinate|; glFogCoord is not exported, so it stays 0
+      continue;
+    }
+    float eye[3];
+    if (fromEye) {
+      for (int j = 0; j < 3; ++j) eye[j] = ((p[0] * m[j] + p[1] * m[4 + j]) + p[2] * m[8 + j]) + p[3] * m[12 + j];
+    } else {
+      eye[2] = ((p[3] * m[14] + p[2] * m[10]) + p[1] * m[6]) + p[0] * m[2];
+    }
+    if (radial) {
+      const float rsq = 1.0f / std::sqrt(refmath::dot3s(eye, eye));
+      out[v].fog = 1.0f / rsq;
+    } else {
+      out[v].fog = d.fogDistance == GL_EYE_PLANE ? eye[2] : std::fabs(eye[2]);
+    }
+  }
+}
+
 }  // namespace fgl

@@ -21,4 +21,7 @@ struct BatchInputs {
 void processVertices(const DerivedState& d, const BatchInputs& inputs, const RawVertex* in, int count,
                      ProcessedVertex* out, PipelineScratch& scratch, bool useSpecialised = true);
 
+// The fog coordinate of each vertex, as the reference's vertex program computes it.
+void computeFogCoordinates(const DerivedState& d, const RawVertex* in, int count, ProcessedVertex* out);
+
 }  // namespace fgl

@@ -24,6 +24,7 @@ struct ProcessedVertex {
   float front[2][4];    // primary and secondary colour, front face (clamped)
   float back[2][4];     // same, back face (two-sided lighting)
   float texCoord[4];
+  float fog;            // fog coordinate |z_eye| (only computed while fog is on)
   bool edgeFlag;
 };
 

@@ -146,7 +146,10 @@
   X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) \
   X(void, glLogicOp, GLenum)                                                             \
   X(void, glPolygonStipple, const GLubyte*)                                              \
-  X(void, glGetPolygonStipple, GLubyte*)
+  X(void, glGetPolygonStipple, GLubyte*)                                                 \
+  X(void, glFogf, GLenum, GLfloat)                                                       \
+  X(void, glFogi, GLenum, GLint)                                                         \
+  X(void, glFogfv, GLenum, const GLfloat*)
 
 namespace fgl::diff {
 

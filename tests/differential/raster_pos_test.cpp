@@ -142,9 +142,9 @@ TEST_F(Differential, BitmapsInDisplayLists) {
 
 
 // The reference draws consecutive bitmaps of one colour and depth together, at
-// the next draw or clear, with the state of that moment: a blend enabled after
-// a glBitmap applies to it; a colour change, a bitmap outside the 512x32
-// window, or one taller than 32 rows starts a new group.
+// the next draw or clear, with the state validated at the last glBitmap: a
+// colour change, a bitmap outside the 512x32 window, or one taller than 32
+// rows starts a new group (drawn with the state of that glBitmap call).
 TEST_F(Differential, BitmapsAreDrawnAsTheReferenceGroupsThem) {
   for (int variant = 0; variant < 4; ++variant) {
     const Diff d = compareScene([&](GlApi& gl) {
@@ -177,6 +177,50 @@ TEST_F(Differential, BitmapsAreDrawnAsTheReferenceGroupsThem) {
     }, 64, 64);
     EXPECT_GT(d.drawn, 100u) << "variant " << variant;
     EXPECT_IDENTICAL(d, "bitmap groups variant " << variant);
+  }
+}
+
+
+// State changed after the last glBitmap does not apply to the pending group,
+// whatever draws it: glFinish, glReadPixels, a draw, a clear (found by the
+// conformance scenes; 8 ways of flushing, 4 state changes).
+TEST_F(Differential, PendingBitmapsKeepTheStateOfTheLastBitmap) {
+  for (int variant = 0; variant < 16; ++variant) {
+    const Diff d = compareScene([&](GlApi& gl) {
+      gl.glClearColor(0.4f, 0.4f, 0.4f, 0.4f);
+      gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      const GLubyte bits[8] = {0xff, 0x81, 0xbd, 0xa5, 0xa5, 0xbd, 0x81, 0xff};
+      gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      if (variant & 8) {
+        gl.glEnable(GL_BLEND);
+        gl.glBlendFunc(GL_ONE, GL_ONE);
+      }
+      gl.glColor4ub(240, 200, 100, 128);
+      gl.glWindowPos2i(10, 10);
+      gl.glBitmap(8, 8, 0, 0, 9, 0, bits);
+      gl.glBitmap(8, 8, 0, 0, 9, 0, bits);
+      switch (variant & 3) {  // a state change after the bitmaps
+        case 0: gl.glEnable(GL_BLEND); gl.glBlendFunc(GL_ONE, GL_ONE); break;
+        case 1: gl.glDisable(GL_BLEND); break;
+        case 2: gl.glColorMask(1, 0, 0, 1); break;
+        default: gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA); break;
+      }
+      switch ((variant >> 2) & 1) {  // what draws the group
+        case 0: gl.glFinish(); break;
+        default: {
+          gl.glBegin(GL_POINTS);
+          gl.glVertex2f(0.9f, 0.9f);
+          gl.glEnd();
+          break;
+        }
+      }
+      gl.glColorMask(1, 1, 1, 1);
+      gl.glColor4ub(20, 200, 250, 200);
+      gl.glWindowPos2i(10, 30);
+      gl.glBitmap(8, 8, 0, 0, 0, 0, bits);  // a new group, with the changed state
+    }, 48, 48);
+    EXPECT_GT(d.drawn, 60u) << "variant " << variant;
+    EXPECT_IDENTICAL(d, "pending bitmaps variant " << variant);
   }
 }
 

@@ -510,7 +510,7 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
       "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)", "CURRENT_INDEX",
-      "FEEDBACK", "GL_FOG", "INDEX_", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
+      "FEEDBACK", "INDEX_", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
       "TEXTURE", "MAX_EVAL_ORDER", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
       "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
   for (const char* p : kPending)
