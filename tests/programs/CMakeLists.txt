@@ -1,9 +1,9 @@
 # Teaching programs, built exactly as a student builds them
-# (cc prog.c -lGL -lGLU -lglut -lm) but against fixedgl's libGL.so.1 and
+# (cc prog.c -lGL -lGLU -lglut -lm) against fixedgl's libGL.so.1 and
 # libglut.so.3, and run headless: each test runs a program for a few frames on
-# fixedgl and checks the PNGs; with the Mesa-backed GLUT available, the same
-# binary runs again with LD_LIBRARY_PATH=build/lib/mesa (real Mesa for every gl*
-# call, same GLUT code) and the frames are compared pixel for pixel.
+# fixedgl and checks the PNGs (not blank, the right count). Every program is
+# also built against the system libraries and compared with Mesa frame by frame
+# by fixedgl-compare (tools/tests: tools_student_compare_NAME).
 find_library(FIXEDGL_PROGRAMS_GLU NAMES GLU)
 if(NOT FIXEDGL_PROGRAMS_GLU)
   message(WARNING "tests/programs: libGLU not found (Debian: libglu1-mesa-dev); teaching programs disabled")
@@ -39,18 +39,11 @@ function(fixedgl_program name frames)
             -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL} -P ${FIXEDGL_PROGRAMS_DRIVER})
   set_tests_properties(glut_program_${name} PROPERTIES LABELS "glut;programs" TIMEOUT 120
     FIXTURES_SETUP glut_frames_fixedgl_${name})
-  if(TARGET fixedgl_glut_mesa AND TARGET fixedgl_glut_frames AND NOT P_FIXEDGL_ONLY)
-    add_test(NAME glut_program_${name}_mesa
-      COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:prog_${name}> -DOUT=${FIXEDGL_PROGRAMS_OUT}/mesa/${name}
-              -DFRAMES=${frames} ${events} ${blank} -DTOOL=${FIXEDGL_PROGRAMS_TOOL}
-              -DMESA_LIB_DIR=${FIXEDGL_LIB_DIR}/mesa -P ${FIXEDGL_PROGRAMS_DRIVER})
-    set_tests_properties(glut_program_${name}_mesa PROPERTIES LABELS "glut;programs;mesa" TIMEOUT 120
-      FIXTURES_SETUP glut_frames_mesa_${name})
-    add_test(NAME glut_compare_${name}
-      COMMAND $<TARGET_FILE:fixedgl_glut_frames> compare ${FIXEDGL_PROGRAMS_OUT}/fixedgl/${name}
-              ${FIXEDGL_PROGRAMS_OUT}/mesa/${name})
-    set_tests_properties(glut_compare_${name} PROPERTIES LABELS "glut;programs;mesa;compare" TIMEOUT 60
-      FIXTURES_REQUIRED "glut_frames_fixedgl_${name};glut_frames_mesa_${name}")
+  # The comparison with Mesa is tools/tests' job: the program is built there
+  # against the system libraries, as a student builds it, and fixedgl-compare
+  # runs it on fixedgl and on Mesa (tools_student_compare_NAME).
+  if(NOT P_FIXEDGL_ONLY)
+    set_property(GLOBAL APPEND PROPERTY FIXEDGL_TEACHING_PROGRAMS "${name}|${frames}|${P_EVENTS}")
   endif()
 endfunction()
 

@@ -112,6 +112,27 @@ if(TARGET fixedgl-compare AND TARGET fixedgl_glut_mesa)
            "-DIMAGES=${_out}/compare_${p}/diff/frame_0000.png")
   endforeach()
 
+  # Every teaching program of tests/programs, built as a student builds it, run
+  # by fixedgl-compare on fixedgl and on Mesa: 0 differing pixels on every frame.
+  get_property(_teaching GLOBAL PROPERTY FIXEDGL_TEACHING_PROGRAMS)
+  foreach(entry IN LISTS _teaching)
+    string(REPLACE "|" ";" e "${entry}")
+    list(GET e 0 p)
+    list(GET e 1 n)
+    list(GET e 2 events)
+    if(NOT TARGET tools_student_${p})
+      student_program(${p} ${PROJECT_SOURCE_DIR}/tests/programs/${p}.c)
+    endif()
+    set(ev "")
+    if(events)
+      set(ev "|--events|${PROJECT_SOURCE_DIR}/tests/programs/${events}")
+    endif()
+    tool_test(tools_student_compare_${p}
+      CMD "${_cmp}|--frames|${n}${ev}|--output|${_out}/student_${p}|--|${_student}/${p}"
+      EXPECT "PASS: [0-9]+ of [0-9]+ frames within tolerance 0/0 \\([0-9]+ identical" REJECT "differing [1-9]"
+      DEFS -DCLEAN=${_out}/student_${p})
+  endforeach()
+
   # The same program identical in the default mode, different in spec mode (a
   # documented Mesa deviation): the comparison detects a real difference.
   set(_dev ${_out}/compare_spec_deviation)
