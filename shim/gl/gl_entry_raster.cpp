@@ -62,6 +62,21 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
 GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask) { FGL_CTX(glPolygonStipple); ctx->polygonStipple(mask); }
 GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) { FGL_CTX(glGetPolygonStipple); ctx->getPolygonStipple(mask); }
 
+// ------------------------------------------------------------------ colour index (kept, no effect in RGBA)
+#define FGL_INDEX_FAMILY(suffix, T)                                                             \
+  GLAPI void GLAPIENTRY glIndex##suffix(T c) { FGL_CTX(glIndex##suffix); ctx->index(float(c)); } \
+  GLAPI void GLAPIENTRY glIndex##suffix##v(const T* c) {                                        \
+    FGL_CTX(glIndex##suffix##v);                                                                \
+    if (c) ctx->index(float(*c));                                                               \
+  }
+FGL_INDEX_FAMILY(s, GLshort)
+FGL_INDEX_FAMILY(i, GLint)
+FGL_INDEX_FAMILY(f, GLfloat)
+FGL_INDEX_FAMILY(d, GLdouble)
+FGL_INDEX_FAMILY(ub, GLubyte)
+GLAPI void GLAPIENTRY glClearIndex(GLfloat c) { FGL_CTX(glClearIndex); ctx->clearIndex(c); }
+GLAPI void GLAPIENTRY glIndexMask(GLuint mask) { FGL_CTX(glIndexMask); ctx->indexMask(mask); }
+
 // ------------------------------------------------------------------ fog
 GLAPI void GLAPIENTRY glFogf(GLenum pname, GLfloat param) {
   FGL_CTX(glFogf);

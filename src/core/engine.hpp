@@ -117,6 +117,11 @@ class Engine {
   void alphaFunc(GLenum func, float ref);
   void blendFunc(GLenum src, GLenum dst);
   void logicOp(GLenum opcode);
+  // Colour-index calls: the state is kept and queryable, with no effect on an
+  // RGBA framebuffer (the spec's behaviour for an RGBA context).
+  void index(float c);
+  void clearIndex(float c);
+  void indexMask(GLuint mask);
   // glFog*: params[0] (or the 4 colour components), already converted to float.
   void fog(GLenum pname, const float* params);
   void stencilFunc(GLenum func, GLint ref, GLuint mask);

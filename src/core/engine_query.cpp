@@ -280,6 +280,10 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     }
     case 0x8450: out.set(Kind::Enum, {double(st.fog.coordSource)}); return true;   // GL_FOG_COORD_SRC
     case 0x855A: out.set(Kind::Enum, {double(st.fog.distanceMode)}); return true;  // GL_FOG_DISTANCE_MODE_NV
+    case GL_CURRENT_INDEX: out.set(Kind::Float, {st.current.index}); return true;
+    case GL_INDEX_CLEAR_VALUE: out.set(Kind::Int, {double(static_cast<int32_t>(st.color.clearIndex))}); return true;
+    case GL_INDEX_WRITEMASK: out.set(Kind::Int, {double(static_cast<int32_t>(st.color.indexMask))}); return true;
+    case GL_INDEX_BITS: case GL_INDEX_SHIFT: case GL_INDEX_OFFSET: out.set(Kind::Int, {0}); return true;
     case GL_LOGIC_OP_MODE: out.set(Kind::Enum, {double(st.color.logicOp)}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;

@@ -591,6 +591,27 @@ void Engine::logicOp(GLenum opcode) {
   st_.color.logicOp = opcode;
 }
 
+void Engine::index(float c) {
+  if (compile_.active && !recordCompiled([c](Engine& e) { e.index(c); }, true)) return;
+  touchAttribGroups(GL_CURRENT_BIT);
+  st_.current.index = c;  // valid inside glBegin/glEnd, like the other attributes
+}
+
+void Engine::clearIndex(float c) {
+  FGL_COMPILED(clearIndex(c));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
+  if (rejectInsideBeginEnd()) return;
+  // The reference stores (GLuint) c; out-of-range values saturate here.
+  st_.color.clearIndex = c >= 0.0f && c < 4294967296.0f ? static_cast<GLuint>(c) : 0u;
+}
+
+void Engine::indexMask(GLuint mask) {
+  FGL_COMPILED(indexMask(mask));
+  FGL_TOUCH(st_.color, GL_COLOR_BUFFER_BIT);
+  if (rejectInsideBeginEnd()) return;
+  st_.color.indexMask = mask;
+}
+
 void Engine::flush() {
   if (rejectInsideBeginEnd()) return;
   flushVertices();

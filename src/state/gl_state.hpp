@@ -121,6 +121,7 @@ struct CurrentAttribs {
   Vec4 rasterColor{1, 1, 1, 1};
   Vec4 rasterSecondaryColor{0, 0, 0, 1};
   Vec4 rasterTexCoord{0, 0, 0, 1};
+  float index = 1;  // glIndex: kept and queryable; no effect on an RGBA buffer
 };
 
 struct RasterState {
@@ -169,7 +170,8 @@ struct ColorState {
   std::array<bool, 4> writeMask{true, true, true, true};
   Vec4 clearColor{0, 0, 0, 0};
   Vec4 blendColor{0, 0, 0, 0};
-  GLenum logicOp = GL_COPY;  // applied instead of blending while GL_COLOR_LOGIC_OP is enabled
+  GLenum logicOp = GL_COPY;
+  GLuint clearIndex = 0, indexMask = 0xffffffffu;  // colour-index state (no effect in RGBA)  // applied instead of blending while GL_COLOR_LOGIC_OP is enabled
   bool dither = true;
   bool operator==(const ColorState&) const = default;
 };

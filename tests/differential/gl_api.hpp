@@ -149,7 +149,13 @@
   X(void, glGetPolygonStipple, GLubyte*)                                                 \
   X(void, glFogf, GLenum, GLfloat)                                                       \
   X(void, glFogi, GLenum, GLint)                                                         \
-  X(void, glFogfv, GLenum, const GLfloat*)
+  X(void, glFogfv, GLenum, const GLfloat*)                                               \
+  X(void, glIndexf, GLfloat)                                                             \
+  X(void, glIndexi, GLint)                                                               \
+  X(void, glIndexub, GLubyte)                                                            \
+  X(void, glIndexd, GLdouble)                                                            \
+  X(void, glClearIndex, GLfloat)                                                         \
+  X(void, glIndexMask, GLuint)
 
 namespace fgl::diff {
 

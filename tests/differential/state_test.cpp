@@ -342,6 +342,7 @@ struct Sequence {
 
 std::string returned(GLboolean b) { return "returned " + text(b); }
 std::string returned(GLenum e) { return "returned " + errorName(e); }
+std::string returned(const std::string& text) { return text; }
 std::string returned(const GLubyte* s) { return s ? "returned a string" : "returned NULL"; }
 
 template <class F>
@@ -509,8 +510,8 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 // fixedgl yet. Listed, printed, and excluded from the failure until then.
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
-      "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)", "CURRENT_INDEX",
-      "FEEDBACK", "INDEX_", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
+      "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)",
+      "FEEDBACK", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
       "TEXTURE", "MAX_EVAL_ORDER", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
       "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
   for (const char* p : kPending)
@@ -1295,6 +1296,38 @@ TEST_F(StateTest, AttributeStacks) {
                         CALL(glDisable(GL_COLOR_MATERIAL)), CALL(glColor3f(0.3f, 0.6f, 0.9f)), CALL(glPopAttrib()),
                         CALL(glPopAttrib())}});
   expectAgree(sequences);
+}
+
+
+// Colour-index calls in an RGBA context: accepted, kept and queryable, also
+// inside glBegin/glEnd and through the attribute stack.
+TEST_F(StateTest, ColourIndexCalls) {
+  // (These values are outside the per-step state list: each step reads them back.)
+  auto indexState = [](GlApi& gl) {
+    GLfloat current = 0, clear = 0;
+    GLint clearI = 0, mask = 0;
+    gl.glGetFloatv(GL_CURRENT_INDEX, &current);
+    gl.glGetFloatv(GL_INDEX_CLEAR_VALUE, &clear);
+    gl.glGetIntegerv(GL_INDEX_CLEAR_VALUE, &clearI);
+    gl.glGetIntegerv(GL_INDEX_WRITEMASK, &mask);
+    return format("index %a clear %a %d mask %d", current, clear, clearI, mask);
+  };
+  std::vector<Step> steps;
+  const std::vector<Step> calls = {
+      CALL(glIndexf(3.5f)), CALL(glIndexi(7)), CALL(glIndexub(200)), CALL(glIndexd(-2.25)),
+      CALL(glClearIndex(5.7f)), CALL(glClearIndex(12.0f)), CALL(glIndexMask(0xf0)),
+      CALL(glPushAttrib(GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT)), CALL(glIndexf(9)), CALL(glIndexMask(3)),
+      CALL(glClearIndex(2)), CALL(glPopAttrib())};
+  for (const Step& c : calls) {
+    steps.push_back(c);
+    steps.push_back(makeStep("read index state", indexState));
+  }
+  steps.push_back(CALL(glBegin(GL_POINTS)));
+  steps.push_back(INSIDE(glIndexf(4)));
+  steps.push_back(INSIDE(glVertex3f(0, 0, 0)));
+  steps.push_back(CALL(glEnd()));
+  steps.push_back(makeStep("read index state", indexState));
+  expectAgree({{"index state", steps}});
 }
 
 }  // namespace
