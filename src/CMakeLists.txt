@@ -7,6 +7,7 @@ add_library(fixedgl SHARED
   core/engine.cpp
   core/engine_arrays.cpp
   core/engine_attrib.cpp
+  core/engine_eval.cpp
   core/engine_fog.cpp
   core/engine_light.cpp
   core/engine_lists.cpp
@@ -15,6 +16,8 @@ add_library(fixedgl SHARED
   core/engine_raster.cpp
   core/engine_state.cpp
   clip/clipper.cpp
+  eval/casteljau.cpp
+  eval/evaluator.cpp
   fragment/blend.cpp
   lists/display_list.cpp
   pixels/bitmap.cpp

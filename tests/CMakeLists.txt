@@ -27,7 +27,7 @@ endif()
 
 # fixedgl against the real Mesa in one process (both libOSMesa dlopen'ed RTLD_LOCAL).
 if(SYSTEM_OSMESA)
-  add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp
+  add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp differential/eval_test.cpp
     differential/point_colour_test.cpp differential/raster_pos_test.cpp differential/logic_op_test.cpp
     differential/polygon_stipple_test.cpp differential/fog_test.cpp
     differential/vertex_format_test.cpp

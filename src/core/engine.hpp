@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/derived_state.hpp"
+#include "eval/eval_state.hpp"
 #include "fixedgl/context.hpp"
 #include "framebuffer/framebuffer.hpp"
 #include "lists/display_list.hpp"
@@ -181,7 +182,38 @@ class Engine {
   // specified under.
   void flushVertices();
 
+  // --- evaluators (engine_eval.cpp) ---
+  void map1(GLenum target, float u1, float u2, GLint stride, GLint order, const float* points);
+  void map1(GLenum target, float u1, float u2, GLint stride, GLint order, const double* points);
+  void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder, float v1, float v2, GLint vstride,
+            GLint vorder, const float* points);
+  void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder, float v1, float v2, GLint vstride,
+            GLint vorder, const double* points);
+  void getMap(GLenum target, GLenum query, GLfloat* v);
+  void getMap(GLenum target, GLenum query, GLdouble* v);
+  void getMap(GLenum target, GLenum query, GLint* v);
+  void mapGrid1(GLint un, float u1, float u2);
+  void mapGrid2(GLint un, float u1, float u2, GLint vn, float v1, float v2);
+  void evalCoord1(float u);
+  void evalCoord2(float u, float v);
+  void evalPoint1(GLint i);
+  void evalPoint2(GLint i, GLint j);
+  void evalMesh1(GLenum mode, GLint i1, GLint i2);
+  void evalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+  const eval::EvalState& evalState() const { return eval_; }
+
  private:
+  template <class T>
+  void map1Impl(GLenum target, float u1, float u2, GLint stride, GLint order, const T* points);
+  template <class T>
+  void map2Impl(GLenum target, float u1, float u2, GLint ustride, GLint uorder, float v1, float v2, GLint vstride,
+                GLint vorder, const T* points);
+  template <class T>
+  void getMapImpl(GLenum target, GLenum query, T* v);
+  bool evalEnabled(GLenum cap) const;
+  void emitEvaluated(RawVertex& v, bool colorEvaluated, bool hasVertex);
+  eval::EvalState eval_;
+
   struct Prim {
     GLenum mode;
     int start, count;
@@ -283,6 +315,7 @@ class Engine {
     GLState state;
     GLuint listBase = 0;
     std::vector<bool> enables;  // the enable group, in its restore order
+    eval::Grid evalGrid;        // the evaluator group's grid (the maps are not in any group)
     GLbitfield outerPopAttribState = 0;
   };
   struct ClientAttribEntry {

@@ -86,6 +86,7 @@ void Engine::pushAttrib(GLbitfield mask) {
   e.mask = mask;
   e.state = st_;
   e.listBase = listBase_;
+  e.evalGrid = eval_.grid;
   for (const GLenum cap : allEnableCaps()) e.enables.push_back(isEnabled(cap) != GL_FALSE);
   e.outerPopAttribState = popAttribState_;
   popAttribState_ = 0;
@@ -123,6 +124,7 @@ void Engine::popAttrib() {
       if ((isEnabled(caps[i]) != GL_FALSE) != e.enables[i]) setEnabled(caps[i], e.enables[i]);
     }
   }
+  if (m & GL_EVAL_BIT) eval_.grid = e.evalGrid;
   if (m & GL_EVAL_BIT)
     copyTracked(st_, s,
                 {GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,

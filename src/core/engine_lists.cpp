@@ -120,7 +120,11 @@ void Engine::compileEnd() {
     compile_.inBeginEnd = compile_.opcodeBeginEnd = false;
     closeListNode();
     compile_.list->commands.push_back([](Engine& e) { e.end(); });
-    if (compile_.execute) end();
+    if (compile_.execute) {
+      compile_.active = false;  // executed, not compiled again
+      end();
+      compile_.active = true;
+    }
     return;
   }
   ListPrim& p = compile_.node.prims.back();
@@ -134,7 +138,11 @@ void Engine::compileVertex(const float pos[4]) {
     const float x = pos[0], y = pos[1], z = pos[2], w = pos[3];
     closeListNode();
     compile_.list->commands.push_back([=](Engine& e) { e.vertex(x, y, z, w); });
-    if (compile_.execute) vertex(x, y, z, w);
+    if (compile_.execute) {
+      compile_.active = false;
+      vertex(x, y, z, w);
+      compile_.active = true;
+    }
     return;
   }
   RawVertex v = compile_.current;

@@ -287,6 +287,17 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     case GL_LOGIC_OP_MODE: out.set(Kind::Enum, {double(st.color.logicOp)}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;
+    case GL_MAX_EVAL_ORDER: out.set(Kind::Int, {double(eval::kMaxOrder)}); return true;
+    case GL_MAP1_GRID_DOMAIN: out.set(Kind::Float, {e.evalState().grid.u11, e.evalState().grid.u12}); return true;
+    case GL_MAP1_GRID_SEGMENTS: out.set(Kind::Int, {double(e.evalState().grid.un1)}); return true;
+    case GL_MAP2_GRID_DOMAIN: {
+      const eval::Grid& g = e.evalState().grid;
+      out.set(Kind::Float, {g.u21, g.u22, g.v21, g.v22});
+      return true;
+    }
+    case GL_MAP2_GRID_SEGMENTS:
+      out.set(Kind::Int, {double(e.evalState().grid.un2), double(e.evalState().grid.vn2)});
+      return true;
     default: return queryState(st, fb, pname, out);
   }
 }
@@ -347,7 +358,7 @@ const GLubyte* Engine::getString(GLenum name) {
   static const char* kVendor = "fixedgl";
   static const char* kRenderer = "fixedgl (software GL 1.x fixed function)";
   // GL 1.1 is the API surface; the parts not rendered yet are named so the string tells the truth.
-  static const char* kVersion = "1.1 fixedgl 0.2 (not yet: texturing, fog, accumulation, evaluators, selection, feedback, pixel drawing and copying, polygon stipple)";
+  static const char* kVersion = "1.1 fixedgl 0.2 (not yet: texturing, accumulation, selection, feedback, pixel drawing and copying, antialiasing)";
   static const char* kExtensions = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>(kVendor);

@@ -321,5 +321,31 @@ TEST_F(Differential, ListErrorsMatchMesa) {
   for (size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i], f[i]);
 }
 
+
+// A compiled-and-executed glBegin/glEnd cut by glCallList: the rest of the
+// block runs call by call (a recursion here used to crash).
+TEST_F(Differential, CompileAndExecuteBlockCutByCallList) {
+  const Diff d = compareScene([&](GlApi& gl) {
+    orthoSetup(gl);
+    gl.glNewList(20, GL_COMPILE);
+    gl.glColor3f(0.9f, 0.3f, 0.2f);
+    gl.glVertex2f(0.8f, -0.8f);
+    gl.glEndList();
+    gl.glNewList(21, GL_COMPILE_AND_EXECUTE);
+    gl.glBegin(GL_TRIANGLES);
+    gl.glColor3f(0.2f, 0.9f, 0.3f);
+    gl.glVertex2f(-0.8f, -0.8f);
+    gl.glCallList(20);
+    gl.glColor3f(0.2f, 0.3f, 0.9f);
+    gl.glVertex2f(0, 0.8f);
+    gl.glEnd();
+    gl.glEndList();
+    gl.glTranslatef(0.1f, 0.05f, 0);
+    gl.glCallList(21);
+  });
+  EXPECT_GT(d.drawn, 500u);
+  EXPECT_IDENTICAL(d, "compile and execute, cut block");
+}
+
 }  // namespace
 }  // namespace fgl::diff

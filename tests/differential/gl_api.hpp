@@ -155,7 +155,27 @@
   X(void, glIndexub, GLubyte)                                                            \
   X(void, glIndexd, GLdouble)                                                            \
   X(void, glClearIndex, GLfloat)                                                         \
-  X(void, glIndexMask, GLuint)
+  X(void, glIndexMask, GLuint)                                                           \
+  X(void, glMap1f, GLenum, GLfloat, GLfloat, GLint, GLint, const GLfloat*)               \
+  X(void, glMap1d, GLenum, GLdouble, GLdouble, GLint, GLint, const GLdouble*)            \
+  X(void, glMap2f, GLenum, GLfloat, GLfloat, GLint, GLint, GLfloat, GLfloat, GLint, GLint, const GLfloat*)\
+  X(void, glMap2d, GLenum, GLdouble, GLdouble, GLint, GLint, GLdouble, GLdouble, GLint, GLint, const GLdouble*)\
+  X(void, glGetMapfv, GLenum, GLenum, GLfloat*)                                          \
+  X(void, glGetMapdv, GLenum, GLenum, GLdouble*)                                         \
+  X(void, glGetMapiv, GLenum, GLenum, GLint*)                                            \
+  X(void, glMapGrid1f, GLint, GLfloat, GLfloat)                                          \
+  X(void, glMapGrid1d, GLint, GLdouble, GLdouble)                                        \
+  X(void, glMapGrid2f, GLint, GLfloat, GLfloat, GLint, GLfloat, GLfloat)                 \
+  X(void, glMapGrid2d, GLint, GLdouble, GLdouble, GLint, GLdouble, GLdouble)             \
+  X(void, glEvalCoord1f, GLfloat)                                                        \
+  X(void, glEvalCoord1d, GLdouble)                                                       \
+  X(void, glEvalCoord1fv, const GLfloat*)                                                \
+  X(void, glEvalCoord2f, GLfloat, GLfloat)                                               \
+  X(void, glEvalCoord2dv, const GLdouble*)                                               \
+  X(void, glEvalPoint1, GLint)                                                           \
+  X(void, glEvalPoint2, GLint, GLint)                                                    \
+  X(void, glEvalMesh1, GLenum, GLint, GLint)                                             \
+  X(void, glEvalMesh2, GLenum, GLint, GLint, GLint, GLint)
 
 namespace fgl::diff {
 

@@ -511,8 +511,8 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
       "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)",
-      "FEEDBACK", "MAP1_", "MAP2_", "MAP_COLOR", "MAP_STENCIL",
-      "TEXTURE", "MAX_EVAL_ORDER", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
+      "FEEDBACK", "MAP_COLOR", "MAP_STENCIL",
+      "TEXTURE", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
       "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
   for (const char* p : kPending)
     if (key.find(p) != std::string::npos) return true;
