@@ -37,7 +37,13 @@ if(SYSTEM_OSMESA)
     MESA_OSMESA_PATH="/usr/lib/x86_64-linux-gnu/libOSMesa.so.8")
   target_link_libraries(differential_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
   add_dependencies(differential_test fixedgl_osmesa)
-  gtest_discover_tests(differential_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
+  # Under ASan, leak checking is off for the processes that load Mesa's llvmpipe: LeakSanitizer's
+  # stop-the-world tracer has crashed at exit among llvmpipe's worker threads ("Tracer caught
+  # signal 11"); fixedgl's own leaks are checked by every fixedgl-only test.
+  # (One value per property: gtest_discover_tests splits list values. The tests
+  # select llvmpipe themselves with setenv.)
+  set(FIXEDGL_MESA_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  gtest_discover_tests(differential_test PROPERTIES LABELS unit ENVIRONMENT "${FIXEDGL_MESA_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
   # GL errors and queryable state after each call, fixedgl against Mesa.
   add_executable(state_test differential/state_test.cpp differential/gl_api.cpp)
@@ -46,7 +52,7 @@ if(SYSTEM_OSMESA)
     MESA_OSMESA_PATH="/usr/lib/x86_64-linux-gnu/libOSMesa.so.8")
   target_link_libraries(state_test PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
   add_dependencies(state_test fixedgl_osmesa)
-  gtest_discover_tests(state_test PROPERTIES LABELS "unit;mesa" ENVIRONMENT "GALLIUM_DRIVER=llvmpipe" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(state_test PROPERTIES LABELS unit ENVIRONMENT "${FIXEDGL_MESA_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endif()
 
 # A user's OSMesa program, unchanged, linked with -lOSMesa against the system

@@ -323,15 +323,19 @@ TEST_F(Differential, ListErrorsMatchMesa) {
 
 
 // A compiled-and-executed glBegin/glEnd cut by glCallList: the rest of the
-// block runs call by call (a recursion here used to crash).
+// block runs call by call (a recursion here used to crash). Mesa itself reads
+// out of bounds on this sequence (AddressSanitizer), so its side draws the
+// same calls without GL_COMPILE_AND_EXECUTE: the block executed directly, and
+// the list compiled with GL_COMPILE.
 TEST_F(Differential, CompileAndExecuteBlockCutByCallList) {
-  const Diff d = compareScene([&](GlApi& gl) {
+  auto common = [](GlApi& gl) {
     orthoSetup(gl);
     gl.glNewList(20, GL_COMPILE);
     gl.glColor3f(0.9f, 0.3f, 0.2f);
     gl.glVertex2f(0.8f, -0.8f);
     gl.glEndList();
-    gl.glNewList(21, GL_COMPILE_AND_EXECUTE);
+  };
+  auto block = [](GlApi& gl) {
     gl.glBegin(GL_TRIANGLES);
     gl.glColor3f(0.2f, 0.9f, 0.3f);
     gl.glVertex2f(-0.8f, -0.8f);
@@ -339,10 +343,26 @@ TEST_F(Differential, CompileAndExecuteBlockCutByCallList) {
     gl.glColor3f(0.2f, 0.3f, 0.9f);
     gl.glVertex2f(0, 0.8f);
     gl.glEnd();
+  };
+  Apis& a = apis();
+  const Frame m = renderScene(a.mesa, [&](GlApi& gl) {
+    common(gl);
+    gl.glNewList(21, GL_COMPILE);
+    block(gl);
+    gl.glEndList();
+    block(gl);  // what GL_COMPILE_AND_EXECUTE executes
+    gl.glTranslatef(0.1f, 0.05f, 0);
+    gl.glCallList(21);
+  }, 64, 64);
+  const Frame f = renderScene(a.fixed, [&](GlApi& gl) {
+    common(gl);
+    gl.glNewList(21, GL_COMPILE_AND_EXECUTE);
+    block(gl);
     gl.glEndList();
     gl.glTranslatef(0.1f, 0.05f, 0);
     gl.glCallList(21);
-  });
+  }, 64, 64);
+  const Diff d = compareFrames(m, f, 64, 64);
   EXPECT_GT(d.drawn, 500u);
   EXPECT_IDENTICAL(d, "compile and execute, cut block");
 }
