@@ -324,18 +324,33 @@ TEST_F(Differential, ListErrorsMatchMesa) {
 
 // A compiled-and-executed glBegin/glEnd cut by glCallList: the rest of the
 // block runs call by call (a recursion here used to crash). Mesa itself reads
-// out of bounds on this sequence (AddressSanitizer), so its side draws the
-// same calls without GL_COMPILE_AND_EXECUTE: the block executed directly, and
-// the list compiled with GL_COMPILE.
+// out of bounds when a glCallList cuts a compiled block (AddressSanitizer, in
+// both compile modes), so its side draws what the list means, in immediate mode.
 TEST_F(Differential, CompileAndExecuteBlockCutByCallList) {
-  auto common = [](GlApi& gl) {
+  auto immediateBlock = [](GlApi& gl) {
+    gl.glBegin(GL_TRIANGLES);
+    gl.glColor3f(0.2f, 0.9f, 0.3f);
+    gl.glVertex2f(-0.8f, -0.8f);
+    gl.glColor3f(0.9f, 0.3f, 0.2f);  // list 20's contents
+    gl.glVertex2f(0.8f, -0.8f);
+    gl.glColor3f(0.2f, 0.3f, 0.9f);
+    gl.glVertex2f(0, 0.8f);
+    gl.glEnd();
+  };
+  Apis& a = apis();
+  const Frame m = renderScene(a.mesa, [&](GlApi& gl) {
+    orthoSetup(gl);
+    immediateBlock(gl);  // what GL_COMPILE_AND_EXECUTE executes
+    gl.glTranslatef(0.1f, 0.05f, 0);
+    immediateBlock(gl);  // what glCallList(21) replays
+  }, 64, 64);
+  const Frame f = renderScene(a.fixed, [&](GlApi& gl) {
     orthoSetup(gl);
     gl.glNewList(20, GL_COMPILE);
     gl.glColor3f(0.9f, 0.3f, 0.2f);
     gl.glVertex2f(0.8f, -0.8f);
     gl.glEndList();
-  };
-  auto block = [](GlApi& gl) {
+    gl.glNewList(21, GL_COMPILE_AND_EXECUTE);
     gl.glBegin(GL_TRIANGLES);
     gl.glColor3f(0.2f, 0.9f, 0.3f);
     gl.glVertex2f(-0.8f, -0.8f);
@@ -343,21 +358,6 @@ TEST_F(Differential, CompileAndExecuteBlockCutByCallList) {
     gl.glColor3f(0.2f, 0.3f, 0.9f);
     gl.glVertex2f(0, 0.8f);
     gl.glEnd();
-  };
-  Apis& a = apis();
-  const Frame m = renderScene(a.mesa, [&](GlApi& gl) {
-    common(gl);
-    gl.glNewList(21, GL_COMPILE);
-    block(gl);
-    gl.glEndList();
-    block(gl);  // what GL_COMPILE_AND_EXECUTE executes
-    gl.glTranslatef(0.1f, 0.05f, 0);
-    gl.glCallList(21);
-  }, 64, 64);
-  const Frame f = renderScene(a.fixed, [&](GlApi& gl) {
-    common(gl);
-    gl.glNewList(21, GL_COMPILE_AND_EXECUTE);
-    block(gl);
     gl.glEndList();
     gl.glTranslatef(0.1f, 0.05f, 0);
     gl.glCallList(21);
