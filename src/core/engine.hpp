@@ -279,6 +279,7 @@ class Engine {
   // The reference turns the stipple into y-down rows when a draw first sees a
   // new pattern, with the drawable height of that moment.
   void updatePolygonStipple();
+  void setPolygonStippleRows(const std::array<uint32_t, 32>& rows);
   // Draws the bitmaps collected so far (before anything else touches the pixels).
   void flushBitmapCache();
   void bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,

@@ -76,38 +76,38 @@ void Engine::bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yo
   touchAttribGroups(GL_CURRENT_BIT);
 }
 
+namespace {
+
+// A 32x32 GL_BITMAP pattern as stipple rows (bit 31 = x 0) under the unpack modes.
+std::array<uint32_t, 32> unpackStipple(const GLubyte* mask, const PixelStoreModes& unpack) {
+  const BitmapImage image(mask, 32, 32, unpack);
+  std::array<uint32_t, 32> rows{};
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i)
+      if (image.bit(i, j)) rows[static_cast<size_t>(j)] |= 0x80000000u >> i;
+  return rows;
+}
+
+}  // namespace
+
 void Engine::polygonStipple(const GLubyte* mask) {
-  if (compile_.active) {
-    // Unpacked now (a copy), under the current unpack modes.
-    std::array<uint32_t, 32> rows = st_.raster.polygonStipple;
-    if (mask) {
-      const BitmapImage image(mask, 32, 32, st_.unpack);
-      for (int j = 0; j < 32; ++j) {
-        uint32_t r = 0;
-        for (int i = 0; i < 32; ++i) r |= image.bit(i, j) ? 0x80000000u >> i : 0u;
-        rows[static_cast<size_t>(j)] = r;
-      }
-    }
-    const bool haveMask = mask != nullptr;
-    if (!recordCompiled([rows, haveMask](Engine& e) {
-          if (e.rejectInsideBeginEnd() || !haveMask) return;
-          e.flushVertices();
-          e.touchAttribGroups(GL_POLYGON_STIPPLE_BIT);
-          e.st_.raster.polygonStipple = rows;
-          e.markDirty();
-        }))
-      return;
+  if (!mask) {
+    if (compile_.active)
+      recordCompiled([](Engine&) {});  // a no-op that still ends the node
+    else
+      rejectInsideBeginEnd();
+    return;
   }
+  // Unpacked now (a list keeps the rows), under the current unpack modes.
+  setPolygonStippleRows(unpackStipple(mask, st_.unpack));
+}
+
+void Engine::setPolygonStippleRows(const std::array<uint32_t, 32>& rows) {
+  if (compile_.active && !recordCompiled([rows](Engine& e) { e.setPolygonStippleRows(rows); })) return;
   if (rejectInsideBeginEnd()) return;
-  if (!mask) return;
   beforeStateChange();
   touchAttribGroups(GL_POLYGON_STIPPLE_BIT);
-  const BitmapImage image(mask, 32, 32, st_.unpack);
-  for (int j = 0; j < 32; ++j) {
-    uint32_t r = 0;
-    for (int i = 0; i < 32; ++i) r |= image.bit(i, j) ? 0x80000000u >> i : 0u;
-    st_.raster.polygonStipple[static_cast<size_t>(j)] = r;
-  }
+  st_.raster.polygonStipple = rows;
 }
 
 void Engine::getPolygonStipple(GLubyte* mask) {
