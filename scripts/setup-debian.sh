@@ -10,6 +10,11 @@ packages=(
   xvfb xauth
   clang libclang-rt-14-dev
 )
+# --print-packages: the list alone (.ci/run installs it itself, unconditionally).
+if [[ ${1:-} == --print-packages ]]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 sudo_cmd=()
 if [[ $(id -u) -ne 0 ]]; then
   command -v sudo >/dev/null || { echo "setup-debian.sh: run as root or install sudo" >&2; exit 1; }
