@@ -11,7 +11,8 @@ add_custom_command(OUTPUT ${FIXEDGL_GL_STUBS}
   DEPENDS gl/gen_gl_stubs.py ${FIXEDGL_GL_XML}
   COMMENT "Generating GL 1.x entry-point stubs from gl.xml")
 
-add_library(fixedgl_gl_entry OBJECT gl/gl_entry_points.cpp gl/gl_entry_lists.cpp gl/gl_entry_raster.cpp gl/gl_entry_eval.cpp gl/gl_stub_support.cpp ${FIXEDGL_GL_STUBS})
+add_library(fixedgl_gl_entry OBJECT gl/gl_entry_points.cpp gl/gl_entry_lists.cpp gl/gl_entry_raster.cpp gl/gl_entry_eval.cpp
+  gl/gl_entry_texture.cpp gl/gl_entry_pixels.cpp gl/gl_entry_select.cpp gl/gl_entry_accum.cpp gl/gl_stub_support.cpp ${FIXEDGL_GL_STUBS})
 target_include_directories(fixedgl_gl_entry PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gl)
 target_link_libraries(fixedgl_gl_entry PRIVATE fixedgl_internal)
 

@@ -15,6 +15,15 @@ add_library(fixedgl SHARED
   core/engine_query.cpp
   core/engine_raster.cpp
   core/engine_state.cpp
+  core/engine_texture.cpp
+  core/engine_select.cpp
+  core/engine_accum.cpp
+  framebuffer/accum.cpp
+  select/feedback.cpp
+  texture/texture_image.cpp
+  texture/sampler.cpp
+  pixels/pixel_transfer.cpp
+  pixels/draw_pixels.cpp
   clip/clipper.cpp
   eval/casteljau.cpp
   eval/evaluator.cpp

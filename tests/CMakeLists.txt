@@ -31,6 +31,8 @@ if(SYSTEM_OSMESA)
     differential/point_colour_test.cpp differential/raster_pos_test.cpp differential/logic_op_test.cpp
     differential/polygon_stipple_test.cpp differential/fog_test.cpp
     differential/vertex_format_test.cpp
+    differential/texture_state_test.cpp differential/texture_render_test.cpp differential/pixels_test.cpp
+    differential/select_feedback_test.cpp differential/accum_test.cpp
     differential/gl_api.cpp)
   target_compile_definitions(differential_test PRIVATE
     FIXEDGL_OSMESA_PATH="$<TARGET_FILE:fixedgl_osmesa>"

@@ -202,6 +202,22 @@ class Engine {
   void evalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
   const eval::EvalState& evalState() const { return eval_; }
 
+  // --- textures (engine_texture.cpp) ---
+  // [texture-state block: declarations of the texture commands and queries]
+  // [end texture-state block]
+
+  // --- pixel rectangles (engine_pixels.cpp) ---
+  // [pixels block: glDrawPixels, glCopyPixels, glPixelTransfer, glPixelMap, glPixelZoom, glReadPixels]
+  // [end pixels block]
+
+  // --- selection and feedback (engine_select.cpp) ---
+  // [select block]
+  // [end select block]
+
+  // --- accumulation buffer, draw and read buffers (engine_accum.cpp) ---
+  // [accum block]
+  // [end accum block]
+
  private:
   template <class T>
   void map1Impl(GLenum target, float u1, float u2, GLint stride, GLint order, const T* points);
@@ -288,6 +304,15 @@ class Engine {
                         bool typeValid = true);
   void executeList(GLuint name);
   void loopbackListNode(const ListVertexNode& node);
+
+  // [texture-state private block]
+  // [end texture-state private block]
+  // [pixels private block]
+  // [end pixels private block]
+  // [select private block]
+  // [end select private block]
+  // [accum private block]
+  // [end accum private block]
 
   ContextOptions options_;
   Mode mode_;

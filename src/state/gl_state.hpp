@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "texture/texture_object.hpp"
 #include "transform/matrix.hpp"
 
 namespace fgl {
@@ -266,6 +267,7 @@ struct GLState {
   HintState hints;
   FogState fog;
   TrackedCaps trackedCaps;
+  tex::TextureUnitState texture;
   bool clampVertexColor = true;  // reference default (GL_CLAMP_VERTEX_COLOR)
 };
 
