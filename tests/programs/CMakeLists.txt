@@ -86,6 +86,43 @@ endif()
 # Bitmap text (glutBitmapCharacter: glRasterPos + glBitmap).
 fixedgl_program(bitmap_text 2)
 
+# Tier 2 teaching programs (docs: ../shared/research/teaching-code-api.md §4.2)
+# that fixedgl already draws identically to Mesa on every frame.
+fixedgl_program(fog 6 EVENTS fog.events)               # GL_EXP / GL_EXP2 / GL_LINEAR fog, keys
+fixedgl_program(alpha 5 EVENTS alpha.events)           # blending, drawing order
+fixedgl_program(alpha3d 7 EVENTS alpha3d.events)       # translucent over opaque, glDepthMask
+fixedgl_program(stencil 5 EVENTS stencil.events)       # a diamond stencil mask, EQUAL / NOTEQUAL
+fixedgl_program(torus 6 EVENTS torus.events)           # a display-list torus, list rebuilt
+fixedgl_program(font 5 EVENTS font.events)             # glBitmap font, a list per character, glCallLists
+fixedgl_program(bezcurve 6 EVENTS bezcurve.events)     # glMap1f, glEvalCoord1f, glEvalMesh1
+fixedgl_program(bezsurf 5 EVENTS bezsurf.events)       # glMap2f, wire iso-lines
+fixedgl_program(bezmesh 6 EVENTS bezmesh.events)       # lit patch: GL_AUTO_NORMAL, glEvalMesh2 fill/line/point
+fixedgl_program(surface 6 EVENTS surface.events)       # GLU NURBS surface, fill / outline, tolerance
+fixedgl_program(trim 5 EVENTS trim.events)             # trimmed GLU NURBS surface (pwl + NURBS trim loops)
+fixedgl_program(tess 7 EVENTS tess.events)             # GLU tessellator: holes, self-intersecting star, combine
+
+# Tier 2 teaching programs waiting for a feature that is not implemented yet:
+# NOT registered as tests. Each entry is "name|frames|feature it waits for";
+# every one has a name.events script. When the feature lands and
+#   fixedgl-compare --frames N --events name.events -- ./name
+# reports 0 differing pixels on every frame, move the entry up as
+# fixedgl_program(name N EVENTS name.events).
+set(FIXEDGL_PENDING_PROGRAMS
+  "checker|5|textures: glTexImage2D, NEAREST/LINEAR filters, REPEAT/CLAMP wrap, DECAL/MODULATE"
+  "mipmap|6|textures: mip levels uploaded one by one, every *_MIPMAP_* min filter"
+  "texbind|5|textures: texture objects (glGenTextures/glBindTexture/glDeleteTextures), glTexSubImage2D, GL_REPLACE"
+  "texgen|7|textures: glTexImage1D, glTexGen OBJECT_LINEAR / EYE_LINEAR / SPHERE_MAP"
+  "aaline|6|antialiased lines: GL_LINE_SMOOTH coverage with blending (its aliased frame 4 already matches)"
+  "accanti|5|accumulation buffer: glAccum ACCUM/RETURN, glClear(GL_ACCUM_BUFFER_BIT) between frames"
+  "dof|5|accumulation buffer: glAccum ACCUM/RETURN, glClear(GL_ACCUM_BUFFER_BIT) between frames"
+  # The next four already give 0 differing pixels (and the same stdout) on the
+  # uncommitted pixel-rectangle and selection/feedback work in the working tree:
+  # register them once that work is committed.
+  "image|6|glDrawPixels, glPixelZoom, glCopyPixels"
+  "picksquare|6|selection: glRenderMode(GL_SELECT), name stack, hit records"
+  "pickdepth|5|selection: hit records with depth ranges"
+  "feedback|4|feedback: glFeedbackBuffer GL_3D_COLOR, glPassThrough")
+
 # The headless back end's error handling: bad settings stop the program with a
 # clear message and a non-zero exit (2).
 set(_bad_env
