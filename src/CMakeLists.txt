@@ -4,6 +4,7 @@
 add_library(fixedgl SHARED
   core/context.cpp
   core/derived_state.cpp
+  core/derived_texture.cpp
   core/engine.cpp
   core/engine_arrays.cpp
   core/engine_attrib.cpp
@@ -16,6 +17,7 @@ add_library(fixedgl SHARED
   core/engine_raster.cpp
   core/engine_state.cpp
   core/engine_texture.cpp
+  core/engine_texture_draw.cpp
   core/engine_select.cpp
   core/engine_accum.cpp
   framebuffer/accum.cpp
@@ -41,9 +43,11 @@ add_library(fixedgl SHARED
   raster/shade.cpp
   raster/shade_fma.cpp
   raster/shade_nofma.cpp
+  raster/smooth_prims.cpp
   raster/triangle_setup.cpp
   transform/matrix.cpp
   vertex/exact_processor.cpp
+  vertex/texcoords.cpp
   vertex/vertex_processor.cpp
 )
 target_include_directories(fixedgl

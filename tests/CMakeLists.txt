@@ -30,6 +30,7 @@ if(SYSTEM_OSMESA)
   add_executable(differential_test differential/differential_test.cpp differential/display_list_test.cpp differential/eval_test.cpp
     differential/point_colour_test.cpp differential/raster_pos_test.cpp differential/logic_op_test.cpp
     differential/polygon_stipple_test.cpp differential/fog_test.cpp
+    differential/smooth_prims_test.cpp
     differential/vertex_format_test.cpp
     differential/texture_state_test.cpp differential/texture_render_test.cpp differential/pixels_test.cpp
     differential/select_feedback_test.cpp differential/accum_test.cpp

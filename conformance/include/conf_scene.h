@@ -30,6 +30,8 @@
  *  - The clear colour used for "coverage mismatch" counting (a pixel equal to
  *    the clear colour on exactly one side) is recorded by the runner from
  *    GL_COLOR_CLEAR_VALUE after the frame, so scenes just call glClearColor.
+ *  - accum_bits: optional; the accumBits passed to OSMesaCreateContextExt on both
+ *    sides (default 0: no accumulation buffer, as for every scene without it).
  *  - mesa_note: optional; where Mesa is known to deviate from the GL spec on
  *    this scene, say how (shown in the report as "Mesa deviates").
  *  - spec_probes: optional ("Mesa deviates" check). Fills `out` with up to `max`
@@ -93,6 +95,7 @@ typedef struct conf_scene {
     const char *depth_tol_reason;
     const char *mesa_note;
     conf_spec_fn spec_probes;
+    int accum_bits; /* > 0: the context has an accumulation buffer (OSMesa's accumBits); 0: none */
 } conf_scene;
 
 #define CONF_END { 0 }

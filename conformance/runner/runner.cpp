@@ -327,8 +327,9 @@ int run_scene(const conf_scene *sc, const std::string &mode, const std::string &
 
     const int w = sc->width, h = sc->height, nframes = frames_of(sc);
     std::vector<unsigned char> buf((size_t)w * (size_t)h * 4, 0);
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-    if (!ctx) return fail(4, "OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0) failed");
+    // An accumulation buffer only for the scenes that ask for one (conf_scene.accum_bits).
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, sc->accum_bits, nullptr);
+    if (!ctx) return fail(4, "OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, %s) failed", std::to_string(sc->accum_bits).c_str());
     if (!OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, w, h)) {
         OSMesaDestroyContext(ctx);
         return fail(4, "OSMesaMakeCurrent failed");

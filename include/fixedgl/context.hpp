@@ -1,9 +1,10 @@
 // fixedgl: a software implementation of the OpenGL 1.x fixed-function pipeline.
 //
 // An fgl::Context renders into an RGBA8 colour buffer (the caller's, or one it
-// owns) with 24-bit depth and 8-bit stencil storage. A context is made current
-// per thread; the gl* entry points of fixedgl's libGL / libOSMesa dispatch to
-// the calling thread's current context.
+// owns) with 24-bit depth and 8-bit stencil storage and, if asked for, an
+// accumulation buffer. A context is made current per thread; the gl* entry
+// points of fixedgl's libGL / libOSMesa dispatch to the calling thread's
+// current context.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +32,7 @@ struct ContextOptions {
   bool yUp = true;              // buffer row 0 is the bottom row (GL / OSMesa default)
   int depthBits = 24;           // 0 or 24 (16 and 32 are stored as 24)
   int stencilBits = 8;          // 0 or 8
+  int accumBits = 0;            // 0: no accumulation buffer; > 0: 16 bits per channel (as the reference)
   std::optional<Mode> mode;     // unset: modeFromEnvironment()
   // Specialised kernels per pipeline key (default) or the generic ones, which
   // must give identical pixels. Unset: FIXEDGL_KERNELS=generic selects generic.

@@ -31,15 +31,17 @@ OSMesaContext create(GLenum format, GLint depthBits, GLint stencilBits, GLint ac
     std::fprintf(stderr, "fixedgl: OSMesa format 0x%x is not supported (only OSMESA_RGBA)\n", format);
     return nullptr;
   }
+  if (accumBits < 0) return nullptr;  // as the reference (a negative accumulation size is refused)
   auto* c = new osmesa_context;
   c->format = format;
   // The reference stores 16-bit depth as Z16 and anything deeper as Z24; fixedgl keeps 24 bits.
   c->depthBits = depthBits > 0 ? 24 : 0;
   c->stencilBits = stencilBits > 0 ? 8 : 0;
-  c->accumBits = accumBits;
+  c->accumBits = accumBits > 0 ? 16 : 0;  // the reference gives RGBA16 for any positive request
   fgl::ContextOptions o;
   o.depthBits = c->depthBits;
   o.stencilBits = c->stencilBits;
+  o.accumBits = c->accumBits;
   c->context = std::make_unique<fgl::Context>(o);
   return c;
 }

@@ -51,7 +51,7 @@ void deriveLighting(GLState& st, DerivedState& d) {
     if (l.enabled && (l.eyePosition[3] != 0.0f || l.spotCutoff != 180.0f)) positionalOrSpot = true;
   // The reference lights in object space only when nothing needs eye coordinates.
   const bool eyeSpace =
-      positionalOrSpot || u.localViewer || u.separateSpecular || !mv.isLengthPreserving();
+      positionalOrSpot || u.localViewer || u.separateSpecular || !mv.isLengthPreserving() || d.texcoords.needEye;
   d.eyeSpaceLighting = eyeSpace;
   d.transformNormals = eyeSpace;
   d.normalize = st.transform.normalize;
@@ -230,11 +230,13 @@ std::string PipelineKey::toString() const {
   if (userPlanes) s << " clipplanes=0x" << std::hex << userPlanes << std::dec;
   if (cull) s << " cull";
   if (polygonModeFront != GL_FILL || polygonModeBack != GL_FILL) s << " unfilled";
+  if (!texture.empty()) s << " tex[" << texture << "]";
   s << " frag[" << fragmentKernel << "]";
   return s.str();
 }
 
-void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedState& d) {
+void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, const tex::ActiveTexture& texture,
+                         DerivedState& d) {
   d.mode = mode;
   Matrix& mv = st.transform.modelview.top();
   Matrix& proj = st.transform.projection.top();
@@ -258,6 +260,8 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   std::memcpy(d.modelview, mv.data(), sizeof(d.modelview));
 
 
+  deriveTexCoords(st, texture, d);
+  deriveTexGenNormal(st, d);
   d.lighting = st.lighting.enabled;
   d.needEyePosition = false;
   if (d.lighting) deriveLighting(st, d);
@@ -301,6 +305,15 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
     fs.fogParams[3] = static_cast<float>(static_cast<double>(fog.density) * 1.201122408786449815);   // 1/sqrt(ln 2)
     for (int c = 0; c < 3; ++c) fs.fogColor[c] = fog.color[static_cast<size_t>(c)];
   }
+  if (d.texturing) {
+    d.numVaryings = std::max(d.numVaryings, raster::kTex0 + 4);
+    d.perspectiveMask |= 0xfu << raster::kTex0;  // texture coordinates are always perspective-correct
+    fs.texEnv.mode = st.texture.envMode;
+    fs.texEnv.color = st.texture.envColor;
+    const tex::Image* base = texture.object ? &texture.object->levels[static_cast<size_t>(texture.firstLevel)] : nullptr;
+    fs.texEnv.base = (texture.complete && base) ? base->base : tex::BaseFormat::RGBA;
+  }
+  fs.sampler = nullptr;  // the engine attaches the sampler it prepares for the texture
   fs.depthTest = st.depth.testEnabled && fb.hasDepth;
   fs.depthFunc = st.depth.func;
   fs.depthWrite = st.depth.writeMask;
@@ -328,7 +341,7 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   uint32_t mask = 0;
   for (int c = 0; c < 4; ++c)
     if (st.color.writeMask[static_cast<size_t>(c)]) mask |= 0xffu << (8 * c);
-  fs.colorWriteMask = mask;
+  fs.colorWriteMask = fb.drawsColor() ? mask : 0;  // glDrawBuffer(GL_NONE): no colour buffer is written
   fs.xmin = 0;
   fs.xmax = fb.width - 1;
   fs.ymin = 0;
@@ -361,6 +374,9 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   d.trianglesNeedPipeline =
       d.unfilled || polygonStipple || (d.drawModuleTwoSideOffset && (d.offsetAny || d.twoSideColors));
   d.linesNeedPipeline = rs.lineStippleEnabled;
+  // Smooth lines/points (no multisample buffers here, so never disabled by GL_MULTISAMPLE).
+  d.lineSmooth = rs.lineSmooth;
+  d.pointSmooth = rs.pointSmooth;
   d.point = raster::PointState{};
   d.point.size = rs.pointSize;
   d.point.numVaryings = d.numVaryings;
@@ -397,6 +413,13 @@ void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedS
   k.polygonModeFront = d.polygonModeFront;
   k.polygonModeBack = d.polygonModeBack;
   k.fragmentKernel = raster::describeFragmentKernel(fs);
+  if (d.texturing) {
+    std::ostringstream t;
+    t << (d.texture.target == GL_TEXTURE_1D ? "1d" : "2d") << (d.texture.complete ? "" : " fallback");
+    if (d.texcoords.texgen) t << " texgen";
+    if (d.texcoords.textureMatrix) t << " texmatrix";
+    k.texture = t.str();
+  }
 }
 
 }  // namespace fgl

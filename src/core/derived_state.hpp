@@ -20,6 +20,7 @@
 #include "state/gl_state.hpp"
 #include "transform/viewport.hpp"
 #include "vertex/exact_processor.hpp"
+#include "vertex/texcoords.hpp"
 
 namespace fgl {
 
@@ -36,6 +37,7 @@ struct PipelineKey {
   bool cull = false;
   GLenum polygonModeFront = GL_FILL, polygonModeBack = GL_FILL;
   std::string fragmentKernel;
+  std::string texture;  // empty: no texturing; else target, texgen and matrix use
   Mode mode = Mode::Reference;
   std::string toString() const;
 };
@@ -82,8 +84,16 @@ struct DerivedState {
   // owns the rows (they depend on the height when the pattern was first used).
   const uint32_t* polygonStipple = nullptr;
   bool linesNeedPipeline = false;
+  // GL_LINE_SMOOTH / GL_POINT_SMOOTH: the draw module's AA stages turn lines and
+  // points into coverage-carrying triangle pairs (raster/smooth_prims.hpp).
+  bool lineSmooth = false, pointSmooth = false;
   bool offsetAny = false;
   raster::PointState point;
+  // texturing: a texture unit is enabled (the fragment stage samples; the
+  // vertex program generates and transforms texture coordinates)
+  bool texturing = false;
+  tex::ActiveTexture texture;
+  TexCoordUniforms texcoords;
   int numVaryings = 4;
   uint32_t perspectiveMask = 0;
   FragmentState fragment;
@@ -96,7 +106,14 @@ struct DerivedState {
 
 // Rebuilds the snapshot. Analyses the modelview/projection matrices at the
 // points the reference does.
-void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, DerivedState& out);
+// `texture` is the enabled texture (Engine::activeTexture()).
+void computeDerivedState(GLState& st, const Framebuffer& fb, Mode mode, const tex::ActiveTexture& texture,
+                         DerivedState& out);
+// derived_texture.cpp: texture-coordinate uniforms (before lighting: eye-space
+// texgen puts the reference's vertex program in eye space) and the sphere
+// map's normal rules (after the modelview is analysed).
+void deriveTexCoords(GLState& st, const tex::ActiveTexture& active, DerivedState& d);
+void deriveTexGenNormal(GLState& st, DerivedState& d);
 
 // Scratch buffers reused by every draw (no allocation per draw after warm-up).
 struct PipelineScratch {

@@ -44,6 +44,7 @@ Engine::Engine(const ContextOptions& options)
   fb_.hasStencil = options.stencilBits > 0;
   fb_.depthBits = fb_.hasDepth ? 24 : 0;
   fb_.stencilBits = fb_.hasStencil ? 8 : 0;
+  fb_.accum.bits = options.accumBits > 0 ? 16 : 0;  // accumulation buffer: RGBA16 whatever the request
   if (options.width > 0 && options.height > 0)
     attachColorBuffer(options.colorBuffer, options.width, options.height, options.rowLength, options.yUp);
 }
@@ -107,7 +108,8 @@ std::string Engine::pipelineKey() { return validate().key.toString(); }
 
 const DerivedState& Engine::validate() {
   if (!derivedValid_) {
-    computeDerivedState(st_, fb_, mode_, derived_);
+    computeDerivedState(st_, fb_, mode_, enabledTexture(), derived_);
+    attachSampler();
     updatePolygonStipple();
     derived_.specialisedKernels = specialisedKernels_;
     derivedValid_ = true;
@@ -352,6 +354,9 @@ void Engine::processPendingVertices() {
     processVertices(d, batchInputs(), batch_.data() + processedCount_, count, processed_.data() + processedCount_,
                     scratch_, specialisedKernels_);
   if (d.fog) computeFogCoordinates(d, batch_.data() + processedCount_, count, processed_.data() + processedCount_);
+  if (d.texturing)
+    computeTexCoords(d.texcoords, d.modelview, d.modelviewInverse, batch_.data() + processedCount_, count,
+                     processed_.data() + processedCount_);
   processedCount_ = batch_.size();
 }
 
@@ -360,10 +365,12 @@ void Engine::drawBatch() {
   flushBitmapCache();  // bitmaps given before these vertices are drawn first
   processPendingVertices();
   const DerivedState& d = validate();
-  if (d.drawsNothing) return;
+  if (d.drawsNothing && selectFeedback_.renderMode == GL_RENDER) return;
   lineStipple_.pattern = st_.raster.lineStipplePattern;
   lineStipple_.factor = st_.raster.lineStippleFactor;
   const ReferenceFpState fp(mode_);
+  // GL_SELECT / GL_FEEDBACK: the primitives go to the selection/feedback stage instead (engine_select.cpp).
+  if (selectFeedback_.renderMode != GL_RENDER) return drawSelectFeedback(d);
   PrimitiveAssembler assembler(d, fb_, lineStipple_, batchInputs().constantColors(d));
   for (const Prim& p : prims_) assembler.draw(p.mode, processed_.data() + p.start, p.count, p.indexed);
 }

@@ -16,7 +16,9 @@
 #include "framebuffer/framebuffer.hpp"
 #include "lists/display_list.hpp"
 #include "pixels/bitmap.hpp"
+#include "select/feedback.hpp"
 #include "state/gl_state.hpp"
+#include "texture/texture_store.hpp"
 #include "vertex/vertex_processor.hpp"
 #include "vertex/vertex_types.hpp"
 
@@ -204,18 +206,78 @@ class Engine {
 
   // --- textures (engine_texture.cpp) ---
   // [texture-state block: declarations of the texture commands and queries]
+  void genTextures(GLsizei n, GLuint* names);
+  void deleteTextures(GLsizei n, const GLuint* names);
+  void bindTexture(GLenum target, GLuint name);
+  GLboolean isTexture(GLuint name);
+  void prioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities);
+  GLboolean areTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences);
+  // Which glTexParameter / glTexEnv entry point was called (they convert differently).
+  enum class ParamCall : uint8_t { F, Fv, I, Iv };
+  // `f` and `i` hold the caller's values (up to 4; the other array unused).
+  void texParameter(GLenum target, GLenum pname, ParamCall call, const float* f, const GLint* i);
+  void getTexParameter(GLenum target, GLenum pname, float* f, GLint* i);  // one of f/i non-null
+  void getTexLevelParameter(GLenum target, GLint level, GLenum pname, float* f, GLint* i);
+  void texEnv(GLenum target, GLenum pname, const float* params);  // already converted by the entry point
+  void getTexEnv(GLenum target, GLenum pname, float* f, GLint* i);
+  void texGen(GLenum coord, GLenum pname, const float* params);
+  void getTexGen(GLenum coord, GLenum pname, double* d, float* f, GLint* i);
+  void texImage(int dims, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                GLint border, GLenum format, GLenum type, const void* pixels);
+  void texSubImage(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                   GLsizei height, GLenum format, GLenum type, const void* pixels);
+  void copyTexImage(int dims, GLenum target, GLint level, GLenum internalFormat, GLint x, GLint y, GLsizei width,
+                    GLsizei height, GLint border);
+  void copyTexSubImage(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                       GLsizei width, GLsizei height);
+  void getTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels);
+  // The texture a draw samples (2D, else 1D, the first enabled and complete one;
+  // none otherwise), with the levels the sampler may use.
+  tex::ActiveTexture activeTexture();
   // [end texture-state block]
 
   // --- pixel rectangles (engine_pixels.cpp) ---
   // [pixels block: glDrawPixels, glCopyPixels, glPixelTransfer, glPixelMap, glPixelZoom, glReadPixels]
+  void drawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels);
+  void copyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
+  void pixelTransfer(GLenum pname, float param);
+  void pixelZoom(float x, float y);
+  // glPixelMapfv; the uiv/usv forms convert as the reference does (plain values for I_TO_I and S_TO_S).
+  void pixelMap(GLenum map, GLsizei size, const float* values);
+  void pixelMap(GLenum map, GLsizei size, const GLuint* values);
+  void pixelMap(GLenum map, GLsizei size, const GLushort* values);
+  void getPixelMap(GLenum map, GLfloat* values);
+  void getPixelMap(GLenum map, GLuint* values);
+  void getPixelMap(GLenum map, GLushort* values);
   // [end pixels block]
 
   // --- selection and feedback (engine_select.cpp) ---
   // [select block]
+  GLint renderMode(GLenum mode);
+  void selectBuffer(GLsizei size, GLuint* buffer);
+  void feedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer);
+  void initNames();
+  void loadName(GLuint name);
+  void pushName(GLuint name);
+  void popName();
+  void passThrough(float token);
+  const select::SelectFeedbackState& selectFeedback() const { return selectFeedback_; }
+  // glBitmap, glDrawPixels and glCopyPixels in GL_SELECT/GL_FEEDBACK (call it
+  // instead of drawing, after the command's errors and its raster-position-valid
+  // test, before the raster position moves): in feedback mode the token
+  // (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN) and the raster
+  // position's vertex; nothing in select mode (the reference records no hit).
+  // False in GL_RENDER: the caller draws.
+  bool feedbackRasterPos(GLenum token);
   // [end select block]
 
   // --- accumulation buffer, draw and read buffers (engine_accum.cpp) ---
   // [accum block]
+  void accum(GLenum op, float value);
+  void clearAccum(float r, float g, float b, float a);
+  void drawBuffer(GLenum buffer);
+  void readBuffer(GLenum buffer);
+  const std::array<float, 4>& accumClearValue() const { return accumClear_; }
   // [end accum block]
 
  private:
@@ -260,6 +322,11 @@ class Engine {
     markDirty();
   }
   const DerivedState& validate();
+  // The texture the fragment stage samples, and the sampler prepared for it
+  // at validation (engine_texture_draw.cpp).
+  tex::ActiveTexture enabledTexture();
+  void attachSampler();
+  std::shared_ptr<const tex::SamplerView> sampler_;
   MatrixStack& currentStack();
   void matrixChanged();
   void emitVertex(const float pos[4]);
@@ -306,12 +373,55 @@ class Engine {
   void loopbackListNode(const ListVertexNode& node);
 
   // [texture-state private block]
+  tex::TextureObject* texObjectForTarget(GLenum target);  // bound object of 1D/2D; nullptr (+error) otherwise
+  tex::Image* texImageForUpdate(int dims, GLenum target, GLint level, const char* what);
+  void texImageUnpacked(int dims, GLenum target, GLint level, GLint internalFormat, GLsizei width, GLsizei height,
+                        GLint border, GLenum format, GLenum type, const void* pixels, const PixelStoreModes& unpack);
+  void texSubImageUnpacked(int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                           GLsizei height, GLenum format, GLenum type, const void* pixels,
+                           const PixelStoreModes& unpack);
+  void textureChanged(tex::TextureObject& obj);
+  // glPushAttrib(GL_TEXTURE_BIT) beyond GLState: the bound objects' parameters
+  // and the default objects' (one entry per attribute stack entry).
+  struct TextureAttribSave {
+    bool unitUsed = false;  // a texture had been bound when pushed (the reference's NumCurrentTexUsed)
+    GLuint name1D = 0, name2D = 0;
+    tex::SamplerParams bound1D, bound2D, default1D, default2D;
+  };
+  TextureAttribSave saveTextureAttribs();
+  void restoreTextureAttribs(const TextureAttribSave& saved);
+  tex::TextureStore textures_;
+  bool textureUnitUsed_ = false;
+  std::vector<TextureAttribSave> textureAttribStack_;
   // [end texture-state private block]
   // [pixels private block]
+  void drawPixelsUnpacked(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels,
+                          const PixelStoreModes& unpack);
+  void pixelMapConverted(GLenum map, GLsizei size, const float* values);
+  bool blitCopyPixels(GLint srcX, GLint srcY, GLsizei width, GLsizei height, GLint dstX, GLint dstY, GLenum type);
+  // The drawable region (framebuffer ∩ scissor) in GL window coordinates, half-open.
+  void drawBounds(int& x0, int& y0, int& x1, int& y1) const;
   // [end pixels private block]
   // [select private block]
+  select::SelectFeedbackState selectFeedback_;
+  void drawSelectFeedback(const DerivedState& d);
+  // glRasterPos/glWindowPos in GL_SELECT: a valid raster position is a hit at its window z.
+  void rasterPosHit();
   // [end select private block]
   // [accum private block]
+  // glClear's accumulation part, over the scissored drawable `box`.
+  void clearAccumBuffer(const AccumRect& box);
+  // glPushAttrib / glPopAttrib of the accumulation clear value (GL_ACCUM_BUFFER_BIT), the draw
+  // buffer (GL_COLOR_BUFFER_BIT) and the read buffer (GL_PIXEL_MODE_BIT), on a stack kept in step
+  // with attribStack_.
+  void pushBufferAttrib();
+  void popBufferAttrib(GLbitfield restoredGroups);
+  struct BufferAttrib {
+    std::array<float, 4> accumClear;
+    GLenum drawBuffer, readBuffer;
+  };
+  std::vector<BufferAttrib> bufferAttribStack_;
+  std::array<float, 4> accumClear_{};  // clamped to [-1, 1]
   // [end accum private block]
 
   ContextOptions options_;

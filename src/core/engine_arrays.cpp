@@ -173,6 +173,9 @@ void Engine::getPointerv(GLenum pname, void** params) {
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(st_.arrays.texCoord.pointer); return;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(st_.arrays.edgeFlag.pointer); return;
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(st_.arrays.index.pointer); return;
+    // selection and feedback
+    case GL_FEEDBACK_BUFFER_POINTER: *params = selectFeedback_.feedbackBuffer; return;
+    case GL_SELECTION_BUFFER_POINTER: *params = selectFeedback_.selectBuffer; return;
     default: recordError(GL_INVALID_ENUM); return;
   }
 }

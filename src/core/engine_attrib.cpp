@@ -91,6 +91,9 @@ void Engine::pushAttrib(GLbitfield mask) {
   e.outerPopAttribState = popAttribState_;
   popAttribState_ = 0;
   attribStack_.push_back(std::move(e));
+  // texture state: the texture objects' parameters (one entry per push)
+  textureAttribStack_.push_back(saveTextureAttribs());
+  pushBufferAttrib();  // accumulation buffer, draw and read buffers (engine_accum.cpp)
 }
 
 void Engine::popAttrib() {
@@ -179,12 +182,34 @@ void Engine::popAttrib() {
     t.normalize = s.transform.normalize;
     t.rescaleNormal = s.transform.rescaleNormal;
   }
-  if (m & GL_TEXTURE_BIT)
+  // texture state: enables, environment, texgen, then bindings and object parameters
+  const TextureAttribSave textureSave = std::move(textureAttribStack_.back());
+  textureAttribStack_.pop_back();
+  if (m & GL_TEXTURE_BIT) {
     copyTracked(st_, s,
                 {GL_TEXTURE_1D, GL_TEXTURE_2D, 0x806F, 0x8513, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
                  GL_TEXTURE_GEN_Q});
+    const GLuint bound1D = st_.texture.bound1D, bound2D = st_.texture.bound2D;
+    const bool coordReplace = st_.texture.coordReplace;
+    st_.texture = s.texture;
+    st_.texture.bound1D = bound1D;
+    st_.texture.bound2D = bound2D;
+    st_.texture.coordReplace = coordReplace;
+    restoreTextureAttribs(textureSave);
+  }
+  if (m & GL_POINT_BIT) st_.texture.coordReplace = s.texture.coordReplace;  // texture state: GL_COORD_REPLACE
   if (m & GL_VIEWPORT_BIT) st_.viewport = s.viewport;
   if (m & GL_MULTISAMPLE_BIT) copyTracked(st_, s, {0x809D, 0x809E, 0x809F, 0x80A0});
+  // [pixel-mode block] pixel transfer and zoom (not the pixel maps, which no group holds)
+  if (m & GL_PIXEL_MODE_BIT) {
+    const auto maps = st_.pixelTransfer.maps;
+    st_.pixelTransfer = s.pixelTransfer;
+    st_.pixelTransfer.maps = maps;
+    st_.zoomX = s.zoomX;
+    st_.zoomY = s.zoomY;
+  }
+  // [end pixel-mode block]
+  popBufferAttrib(m);  // accumulation buffer, draw and read buffers (engine_accum.cpp)
 
   compile_.active = compiling;
   popAttribState_ = e.outerPopAttribState;

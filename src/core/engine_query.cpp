@@ -65,10 +65,12 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
     case GL_ALIASED_POINT_SIZE_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
     case GL_ALIASED_LINE_WIDTH_RANGE: out.set(K::Float, {1.0, 255.0}); return true;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: out.set(K::Int, {3000}); return true;
-    case GL_DRAW_BUFFER: case GL_READ_BUFFER: out.set(K::Enum, {double(GL_FRONT)}); return true;
-    case GL_RENDER_MODE: out.set(K::Enum, {double(GL_RENDER)}); return true;
     case GL_SAMPLE_BUFFERS: case GL_SAMPLES: out.set(K::Int, {0}); return true;
-    case GL_MAX_TEXTURE_SIZE: out.set(K::Int, {16384}); return true;
+    // texture state
+    case GL_MAX_TEXTURE_SIZE: out.set(K::Int, {double(tex::kMaxTextureSize)}); return true;
+    case GL_TEXTURE_BINDING_1D: out.set(K::Int, {double(st.texture.bound1D)}); return true;
+    case GL_TEXTURE_BINDING_2D: out.set(K::Int, {double(st.texture.bound2D)}); return true;
+    // end texture state
     case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(K::Int, {16}); return true;
     case GL_MAX_NAME_STACK_DEPTH: case GL_MAX_LIST_NESTING: out.set(K::Int, {64}); return true;
     case GL_BLEND_EQUATION: out.set(K::Enum, {double(GL_FUNC_ADD)}); return true;
@@ -220,6 +222,33 @@ bool queryState(GLState& st, const Framebuffer& fb, GLenum pname, Values& out) {
     case GL_LINE_SMOOTH_HINT: out.set(K::Enum, {double(st.hints.lineSmooth)}); return true;
     case GL_POLYGON_SMOOTH_HINT: out.set(K::Enum, {double(st.hints.polygonSmooth)}); return true;
     case GL_FOG_HINT: out.set(K::Enum, {double(st.hints.fog)}); return true;
+    // [pixel transfer block]
+    case GL_MAP_COLOR: out.set(K::Bool, {double(st.pixelTransfer.mapColor)}); return true;
+    case GL_MAP_STENCIL: out.set(K::Bool, {double(st.pixelTransfer.mapStencil)}); return true;
+    case GL_INDEX_SHIFT: out.set(K::Int, {double(st.pixelTransfer.indexShift)}); return true;
+    case GL_INDEX_OFFSET: out.set(K::Int, {double(st.pixelTransfer.indexOffset)}); return true;
+    case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE: case GL_ALPHA_SCALE: {
+      const size_t c = pname == GL_RED_SCALE ? 0 : pname == GL_GREEN_SCALE ? 1 : pname == GL_BLUE_SCALE ? 2 : 3;
+      out.set(K::Float, {st.pixelTransfer.scale[c]});
+      return true;
+    }
+    case GL_RED_BIAS: case GL_GREEN_BIAS: case GL_BLUE_BIAS: case GL_ALPHA_BIAS: {
+      const size_t c = pname == GL_RED_BIAS ? 0 : pname == GL_GREEN_BIAS ? 1 : pname == GL_BLUE_BIAS ? 2 : 3;
+      out.set(K::Float, {st.pixelTransfer.bias[c]});
+      return true;
+    }
+    case GL_DEPTH_SCALE: out.set(K::Float, {st.pixelTransfer.depthScale}); return true;
+    case GL_DEPTH_BIAS: out.set(K::Float, {st.pixelTransfer.depthBias}); return true;
+    case GL_ZOOM_X: out.set(K::Float, {st.zoomX}); return true;
+    case GL_ZOOM_Y: out.set(K::Float, {st.zoomY}); return true;
+    case GL_MAX_PIXEL_MAP_TABLE: out.set(K::Int, {double(pix::kMaxPixelMapTable)}); return true;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+      out.set(K::Int, {double(st.pixelTransfer.maps[size_t(pname - GL_PIXEL_MAP_I_TO_I_SIZE)].size)});
+      return true;
+    // [end pixel transfer block]
     default: break;
   }
   if (pname >= GL_LIGHT0 && pname < GL_LIGHT0 + kMaxLights) {
@@ -283,7 +312,7 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     case GL_CURRENT_INDEX: out.set(Kind::Float, {st.current.index}); return true;
     case GL_INDEX_CLEAR_VALUE: out.set(Kind::Int, {double(static_cast<int32_t>(st.color.clearIndex))}); return true;
     case GL_INDEX_WRITEMASK: out.set(Kind::Int, {double(static_cast<int32_t>(st.color.indexMask))}); return true;
-    case GL_INDEX_BITS: case GL_INDEX_SHIFT: case GL_INDEX_OFFSET: out.set(Kind::Int, {0}); return true;
+    case GL_INDEX_BITS: out.set(Kind::Int, {0}); return true;
     case GL_LOGIC_OP_MODE: out.set(Kind::Enum, {double(st.color.logicOp)}); return true;
     case GL_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.attribStackDepth())}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(e.clientAttribStackDepth())}); return true;
@@ -298,6 +327,24 @@ bool queryAll(const Engine& e, GLState& st, const Framebuffer& fb, GLenum pname,
     case GL_MAP2_GRID_SEGMENTS:
       out.set(Kind::Int, {double(e.evalState().grid.un2), double(e.evalState().grid.vn2)});
       return true;
+    // selection and feedback
+    case GL_RENDER_MODE: out.set(Kind::Enum, {double(e.selectFeedback().renderMode)}); return true;
+    case GL_NAME_STACK_DEPTH: out.set(Kind::Int, {double(e.selectFeedback().nameDepth)}); return true;
+    case GL_SELECTION_BUFFER_SIZE: out.set(Kind::Int, {double(static_cast<int32_t>(e.selectFeedback().selectSize))}); return true;
+    case GL_FEEDBACK_BUFFER_SIZE: out.set(Kind::Int, {double(static_cast<int32_t>(e.selectFeedback().feedbackSize))}); return true;
+    case GL_FEEDBACK_BUFFER_TYPE: out.set(Kind::Enum, {double(e.selectFeedback().feedbackType)}); return true;
+    // accumulation and buffers (engine_accum.cpp)
+    case GL_DRAW_BUFFER: out.set(Kind::Enum, {double(fb.drawBuffer)}); return true;
+    case GL_READ_BUFFER: out.set(Kind::Enum, {double(fb.readBuffer)}); return true;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+      out.set(Kind::Int, {double(fb.accum.bits)});
+      return true;
+    case GL_ACCUM_CLEAR_VALUE: {
+      const auto& c = e.accumClearValue();
+      out.set(Kind::Normalized, {c[0], c[1], c[2], c[3]});
+      return true;
+    }
+    // end accumulation and buffers
     default: return queryState(st, fb, pname, out);
   }
 }
@@ -358,7 +405,7 @@ const GLubyte* Engine::getString(GLenum name) {
   static const char* kVendor = "fixedgl";
   static const char* kRenderer = "fixedgl (software GL 1.x fixed function)";
   // GL 1.1 is the API surface; the parts not rendered yet are named so the string tells the truth.
-  static const char* kVersion = "1.1 fixedgl 0.2 (not yet: texturing, accumulation, selection, feedback, pixel drawing and copying, antialiasing)";
+  static const char* kVersion = "1.1 fixedgl 0.3 (not yet: GL_COMBINE, 3D textures; glCopyPixels and stencil glDrawPixels unfinished)";
   static const char* kExtensions = "GL_EXT_rescale_normal GL_EXT_separate_specular_color";
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>(kVendor);

@@ -17,7 +17,9 @@ void Engine::rasterPos(float x, float y, float z, float w) {
   flushVertices();
   touchAttribGroups(GL_CURRENT_BIT);
   const float obj[4] = {x, y, z, w};
-  computeRasterPos(st_, mode_, obj);
+  // (The reference validates its state here too: texgen's needs come from it.)
+  computeRasterPos(st_, mode_, obj, validate().texcoords.needEye);
+  rasterPosHit();  // selection (engine_select.cpp)
 }
 
 void Engine::windowPos(float x, float y, float z) {
@@ -26,6 +28,7 @@ void Engine::windowPos(float x, float y, float z) {
   flushVertices();
   touchAttribGroups(GL_CURRENT_BIT);
   windowRasterPos(st_, x, y, z);
+  rasterPosHit();  // selection (engine_select.cpp)
 }
 
 void Engine::bitmap(GLsizei width, GLsizei height, float xorig, float yorig, float xmove, float ymove,
@@ -53,7 +56,9 @@ void Engine::bitmapUnpacked(GLsizei width, GLsizei height, float xorig, float yo
   if (width < 0 || height < 0) return recordError(GL_INVALID_VALUE);
   CurrentAttribs& cur = st_.current;
   if (!cur.rasterPosValid) return;
-  if (width > 0 && height > 0 && bits && fb_.valid()) {
+  // GL_SELECT / GL_FEEDBACK: a GL_BITMAP_TOKEN or nothing instead of drawing (engine_select.cpp).
+  const bool rendering = !feedbackRasterPos(GL_BITMAP_TOKEN);
+  if (rendering && width > 0 && height > 0 && bits && fb_.valid()) {
     // The reference truncates after a small bias (SGI's behaviour, for its conformance tests).
     const float epsilon = 0.0001f;
     const float fx = std::floor(cur.rasterPos[0] + epsilon - xorig);

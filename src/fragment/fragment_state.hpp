@@ -8,6 +8,8 @@
 
 #include <cstdint>
 
+#include "texture/texture_object.hpp"
+
 namespace fgl {
 
 struct FragmentState {
@@ -30,6 +32,9 @@ struct FragmentState {
   bool logicOpEnabled = false;  // replaces blending (the kernels route it through blendPixel)
   GLenum logicOp = GL_COPY;
   bool colorSum = false;
+  // Texturing (null: off): the sampler prepared for this draw and the environment.
+  const tex::SamplerView* sampler = nullptr;
+  tex::TexEnvParams texEnv;
   // Fog in the reference's fragment program: f from the interpolated |z_eye|
   // with the precomputed parameters (linear: c*p0 + p1; exp: 2^-(c*p2);
   // exp2: 2^-((c*p3)^2)), saturated, then rgb = fogColor*(1-f) + rgb*f.

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "framebuffer/accum.hpp"
+
 namespace fgl {
 
 struct Framebuffer {
@@ -17,6 +19,11 @@ struct Framebuffer {
   std::vector<uint32_t> depthStencil;  // depth in the low 24 bits, stencil in the high 8; GL row order
   bool hasDepth = true, hasStencil = true;
   int depthBits = 24, stencilBits = 8;
+  // Accumulation buffer and the colour buffers drawn to / read from (src/core/engine_accum.cpp).
+  // The context has one colour buffer (front left); GL_NONE turns colour writes / reads off.
+  AccumBuffer accum;
+  uint32_t drawBuffer = 0x0404, readBuffer = 0x0404;  // GL_FRONT as given to glDrawBuffer / glReadBuffer
+  bool drawsColor() const { return drawBuffer != 0; }  // not GL_NONE
 
   // Address of pixel (x, glRow) in the colour buffer.
   uint8_t* colorAt(int x, int glRow) {

@@ -153,9 +153,39 @@ void shade(GLState& st, bool eyeCoords, const float vertex[4], const float norma
   }
 }
 
+// rastpos.c's texgen for the raster position: every coordinate whose texgen is
+// enabled (whether or not a texture is), in C float order, the sphere-map
+// terms from the normalised eye position.
+void rasterTexGen(const GLState& st, const float obj[4], const float eye[4], const float normal[3], float tc[4]) {
+  static constexpr GLenum kGenCaps[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+  float u[3] = {eye[0], eye[1], eye[2]};
+  float len = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  if (len != 0.0f) {
+    len = 1.0f / std::sqrt(len);
+    for (float& c : u) c *= len;
+  }
+  const float twoNu = 2.0f * (normal[0] * u[0] + normal[1] * u[1] + normal[2] * u[2]);
+  const float r[3] = {u[0] - normal[0] * twoNu, u[1] - normal[1] * twoNu, u[2] - normal[2] * twoNu};
+  const float m = r[0] * r[0] + r[1] * r[1] + (r[2] + 1.0f) * (r[2] + 1.0f);
+  const float mInv = m > 0.0f ? 0.5f * (1.0f / std::sqrt(m)) : 0.0f;
+  for (size_t c = 0; c < 4; ++c) {
+    if (!st.trackedCaps.enabled[static_cast<size_t>(TrackedCaps::indexOf(kGenCaps[c]))]) continue;
+    const tex::TexGen& g = st.texture.gen[c];
+    const auto dot4 = [](const float* a, const std::array<float, 4>& b) {
+      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    };
+    switch (g.mode) {
+      case GL_OBJECT_LINEAR: tc[c] = dot4(obj, g.objectPlane); break;
+      case GL_EYE_LINEAR: tc[c] = dot4(eye, g.eyePlane); break;
+      case GL_SPHERE_MAP: if (c < 2) tc[c] = r[c] * mInv + 0.5f; break;
+      default: break;
+    }
+  }
+}
+
 }  // namespace
 
-void computeRasterPos(GLState& st, Mode mode, const float obj[4]) {
+void computeRasterPos(GLState& st, Mode mode, const float obj[4], bool texgenNeedsEye) {
   CurrentAttribs& cur = st.current;
   Matrix& mv = st.transform.modelview.top();
   float eye[4], clip[4];
@@ -186,13 +216,16 @@ void computeRasterPos(GLState& st, Mode mode, const float obj[4]) {
   cur.rasterPos = {ndc[0] * halfW + (halfW + static_cast<float>(vp.x)), ndc[1] * halfH + (halfH + static_cast<float>(vp.y)),
                    ndc[2] * scaleZ + translateZ, clip[3]};
   cur.rasterDistance = std::sqrt(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
+  // The normal for lighting and texgen: in eye space when the reference needs eye
+  // coordinates (lighting's reasons, or texgen that needs them).
+  const bool eyeCoords = needEyeCoords(st) || texgenNeedsEye;
+  float rasterNormal[3] = {cur.normal[0], cur.normal[1], cur.normal[2]};
+  if (eyeCoords) {
+    const float n[3] = {cur.normal[0], cur.normal[1], cur.normal[2]};
+    transformNormal(rasterNormal, n, mv.inverse());
+  }
   if (st.lighting.enabled) {
-    const bool eyeCoords = needEyeCoords(st);
-    float norm[3] = {cur.normal[0], cur.normal[1], cur.normal[2]};
-    if (eyeCoords) {
-      const float n[3] = {cur.normal[0], cur.normal[1], cur.normal[2]};
-      transformNormal(norm, n, mv.inverse());
-    }
+    float norm[3] = {rasterNormal[0], rasterNormal[1], rasterNormal[2]};
     // The reference passes the object-space position even when it lights in
     // eye space; the spec modes use the position that matches the lights.
     const bool specPosition = mode != Mode::Reference && eyeCoords;
@@ -202,7 +235,8 @@ void computeRasterPos(GLState& st, Mode mode, const float obj[4]) {
     cur.rasterSecondaryColor = cur.secondaryColor;
   }
   float tc[4];
-  const float t[4] = {cur.texCoord[0], cur.texCoord[1], cur.texCoord[2], cur.texCoord[3]};
+  float t[4] = {cur.texCoord[0], cur.texCoord[1], cur.texCoord[2], cur.texCoord[3]};
+  rasterTexGen(st, obj, eye, rasterNormal, t);
   transformPoint(tc, st.transform.texture.top().data(), t);
   cur.rasterTexCoord = {tc[0], tc[1], tc[2], tc[3]};
   cur.rasterPosValid = true;

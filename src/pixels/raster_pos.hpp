@@ -10,7 +10,9 @@
 namespace fgl {
 
 // Updates st.current.raster* from the object-space position `obj`.
-void computeRasterPos(GLState& st, Mode mode, const float obj[4]);
+// `texgenNeedsEye`: an enabled texture's texgen needs eye coordinates (the
+// reference then transforms the normal to eye space for lighting and texgen).
+void computeRasterPos(GLState& st, Mode mode, const float obj[4], bool texgenNeedsEye);
 
 // glWindowPos: a window position with z mapped by the depth range.
 void windowRasterPos(GLState& st, float x, float y, float z);

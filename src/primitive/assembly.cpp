@@ -6,6 +6,7 @@
 
 #include "raster/point_setup.hpp"
 #include "raster/shade.hpp"
+#include "raster/smooth_prims.hpp"
 #include "raster/triangle_setup.hpp"
 
 namespace fgl {
@@ -56,6 +57,24 @@ float determinant(const ProcessedVertex& v0, const ProcessedVertex& v1, const Pr
 }
 
 constexpr uint32_t kColorVaryings = 0xffu;  // kColor0 and kColor1, 4 floats each
+
+// Smooth lines and points (raster/smooth_prims.hpp): the AA stages' triangles
+// reach llvmpipe's triangle setup under the draw module's "no cull" rasterizer
+// state (no culling, offset, stipple or two-sided colours), with the coverage
+// varying interpolated perspective-correctly.
+void shadeSmoothTriangles(const raster::SmoothTriangles& t, raster::SmoothKind kind, const DerivedState& d,
+                          uint32_t flatMask, Framebuffer& fb) {
+  raster::TriangleState ts;
+  ts.flatMask = flatMask;
+  ts.numVaryings = raster::kVaryingCount;
+  ts.perspectiveMask = d.perspectiveMask | (0xfu << raster::kSmooth);
+  for (const auto& tri : t.tri) {
+    raster::RasterPrim prim;
+    if (!raster::setupTriangle(tri[0], tri[1], tri[2], ts, prim)) continue;
+    prim.smooth = kind;
+    raster::shadePrimitive(prim, d.fragment, fb, d.specialisedKernels);
+  }
+}
 
 }  // namespace
 
@@ -289,6 +308,22 @@ void PrimitiveAssembler::line(const ProcessedVertex& a, const ProcessedVertex& b
 void PrimitiveAssembler::rasterLine(const ProcessedVertex& a, const ProcessedVertex& b, bool resetStipple) {
   const raster::SetupVertex sa = toSetup(a, false), sb = toSetup(b, false);
   raster::RasterPrim prim;
+  // Smooth lines: the AA-line stage follows the stipple stage, which then
+  // measures Euclidean lengths.
+  if (d_.lineSmooth) {
+    raster::SmoothTriangles tris;
+    if (d_.lineStipple) {
+      raster::stippleSmoothLine(sa, sb, line_, resetStipple, stipple_, segments_);
+      for (const auto& seg : segments_) {
+        raster::smoothLineTriangles(seg.v0, seg.v1, line_, line_.width, tris);
+        shadeSmoothTriangles(tris, raster::SmoothKind::kLine, d_, colorFlatMask_, fb_);
+      }
+    } else {
+      raster::smoothLineTriangles(sa, sb, line_, line_.width, tris);
+      shadeSmoothTriangles(tris, raster::SmoothKind::kLine, d_, colorFlatMask_, fb_);
+    }
+    return;
+  }
   if (d_.lineStipple) {
     raster::stippleLine(sa, sb, line_, resetStipple, stipple_, segments_);
     for (const auto& seg : segments_)
@@ -300,6 +335,12 @@ void PrimitiveAssembler::rasterLine(const ProcessedVertex& a, const ProcessedVer
 
 void PrimitiveAssembler::point(const ProcessedVertex& a) {
   if (a.clipMask != 0) return;  // points are clipped by their centre
+  if (d_.pointSmooth) {  // the AA-point stage's triangle pair
+    raster::SmoothTriangles tris;
+    raster::smoothPointTriangles(toSetup(a, false), d_.point.size, tris);
+    shadeSmoothTriangles(tris, raster::SmoothKind::kPoint, d_, colorFlatMask_, fb_);
+    return;
+  }
   raster::RasterPrim prim;
   // Flat and constant colours are constant inputs of the reference's point
   // setup (exact values); only the others carry v * (1/w) through the divide.

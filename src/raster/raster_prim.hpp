@@ -22,8 +22,12 @@ enum Varying : int {
   kColor1 = 4,      // secondary colour rgb + pad (4), used with separate specular
   kTex0 = 8,        // texture coordinate strq (4)
   kFog = 12,        // fog coordinate (only set up while fog is on)
-  kVaryingCount = 13
+  kSmooth = 13,     // smooth lines/points: the draw module's coverage varying (4), raster/smooth_prims.hpp
+  kVaryingCount = 17
 };
+
+// Smooth lines and points: which coverage the pixel stage computes from kSmooth.
+enum class SmoothKind : uint8_t { kNone, kLine, kPoint };
 
 // A vertex as primitive setup receives it: post-viewport window coordinates in
 // gallium space (unsnapped floats) and the varyings already chosen for the
@@ -64,6 +68,7 @@ struct RasterPrim {
   // Polygon stipple (filled polygons only): 32 rows in this y-down pixel space,
   // bit 31 - (x % 32) of row (y % 32) keeps the fragment. Null: no stipple.
   const uint32_t* stipple = nullptr;
+  SmoothKind smooth = SmoothKind::kNone;  // smooth line/point quads (raster/smooth_prims.hpp)
 };
 
 }  // namespace fgl::raster

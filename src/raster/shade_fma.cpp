@@ -8,6 +8,7 @@
 #define FGL_REFMATH_HW_FMA 1  // exp2 (fog) fuses as the kernels do
 #include "lighting/reference_math.hpp"
 #include "raster/shade_variants.hpp"
+#include "texture/sampler.hpp"  // (the sampler kernels read the SamplerView)
 
 namespace fgl::raster::fma_variant {
 #define FGL_SHADE_HW_FMA 1

@@ -12,7 +12,7 @@ namespace fgl::raster {
 using ShadeFn = void (*)(const RasterPrim&, const FragmentState&, Framebuffer&);
 
 struct ShadeKernelTable {
-  std::array<ShadeFn, 64> specialised;  // indexed by the flags of flagsFor
+  std::array<ShadeFn, 128> specialised;  // indexed by the flags of flagsFor
   ShadeFn generic;
   int (*flagsFor)(const RasterPrim&, const FragmentState&);
 };

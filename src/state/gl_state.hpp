@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "pixels/pixel_transfer.hpp"
 #include "texture/texture_object.hpp"
 #include "transform/matrix.hpp"
 
@@ -263,6 +264,8 @@ struct GLState {
   ColorState color;
   StencilState stencil;
   PixelStoreModes pack, unpack;
+  pix::PixelTransferState pixelTransfer;
+  float zoomX = 1, zoomY = 1;
   ClientArrays arrays;
   HintState hints;
   FogState fog;

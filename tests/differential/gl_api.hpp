@@ -113,6 +113,42 @@
   X(void, glNormal3i, GLint, GLint, GLint)                                               \
   X(void, glNormal3d, GLdouble, GLdouble, GLdouble)                                      \
   X(void, glTexCoord4f, GLfloat, GLfloat, GLfloat, GLfloat)                              \
+  X(void, glGenTextures, GLsizei, GLuint*)                                               \
+  X(void, glDeleteTextures, GLsizei, const GLuint*)                                      \
+  X(void, glBindTexture, GLenum, GLuint)                                                 \
+  X(GLboolean, glIsTexture, GLuint)                                                      \
+  X(void, glPrioritizeTextures, GLsizei, const GLuint*, const GLclampf*)                 \
+  X(GLboolean, glAreTexturesResident, GLsizei, const GLuint*, GLboolean*)                \
+  X(void, glTexParameterf, GLenum, GLenum, GLfloat)                                      \
+  X(void, glTexParameterfv, GLenum, GLenum, const GLfloat*)                              \
+  X(void, glTexParameteri, GLenum, GLenum, GLint)                                        \
+  X(void, glTexParameteriv, GLenum, GLenum, const GLint*)                                \
+  X(void, glGetTexParameterfv, GLenum, GLenum, GLfloat*)                                 \
+  X(void, glGetTexParameteriv, GLenum, GLenum, GLint*)                                   \
+  X(void, glGetTexLevelParameterfv, GLenum, GLint, GLenum, GLfloat*)                     \
+  X(void, glGetTexLevelParameteriv, GLenum, GLint, GLenum, GLint*)                       \
+  X(void, glTexEnvf, GLenum, GLenum, GLfloat)                                            \
+  X(void, glTexEnvi, GLenum, GLenum, GLint)                                              \
+  X(void, glTexEnvfv, GLenum, GLenum, const GLfloat*)                                    \
+  X(void, glTexEnviv, GLenum, GLenum, const GLint*)                                      \
+  X(void, glGetTexEnvfv, GLenum, GLenum, GLfloat*)                                       \
+  X(void, glGetTexEnviv, GLenum, GLenum, GLint*)                                         \
+  X(void, glTexGeni, GLenum, GLenum, GLint)                                              \
+  X(void, glTexGenf, GLenum, GLenum, GLfloat)                                            \
+  X(void, glTexGenfv, GLenum, GLenum, const GLfloat*)                                    \
+  X(void, glTexGendv, GLenum, GLenum, const GLdouble*)                                   \
+  X(void, glGetTexGendv, GLenum, GLenum, GLdouble*)                                      \
+  X(void, glGetTexGenfv, GLenum, GLenum, GLfloat*)                                       \
+  X(void, glGetTexGeniv, GLenum, GLenum, GLint*)                                         \
+  X(void, glTexImage1D, GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const GLvoid*) \
+  X(void, glTexImage2D, GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const GLvoid*) \
+  X(void, glTexSubImage1D, GLenum, GLint, GLint, GLsizei, GLenum, GLenum, const GLvoid*) \
+  X(void, glTexSubImage2D, GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, const GLvoid*) \
+  X(void, glCopyTexImage1D, GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLint)        \
+  X(void, glCopyTexImage2D, GLenum, GLint, GLenum, GLint, GLint, GLsizei, GLsizei, GLint) \
+  X(void, glCopyTexSubImage1D, GLenum, GLint, GLint, GLint, GLint, GLsizei)             \
+  X(void, glCopyTexSubImage2D, GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei, GLsizei) \
+  X(void, glGetTexImage, GLenum, GLint, GLenum, GLenum, GLvoid*)                         \
   X(void, glEdgeFlag, GLboolean)                                                         \
   X(void, glVertex2f, GLfloat, GLfloat)                                                  \
   X(void, glRectf, GLfloat, GLfloat, GLfloat, GLfloat)                                   \
@@ -144,6 +180,14 @@
   X(void, glWindowPos2i, GLint, GLint)                                                   \
   X(void, glWindowPos3f, GLfloat, GLfloat, GLfloat)                                      \
   X(void, glBitmap, GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*) \
+  X(GLint, glRenderMode, GLenum)                                                         \
+  X(void, glSelectBuffer, GLsizei, GLuint*)                                              \
+  X(void, glFeedbackBuffer, GLsizei, GLenum, GLfloat*)                                   \
+  X(void, glInitNames)                                                                   \
+  X(void, glLoadName, GLuint)                                                            \
+  X(void, glPushName, GLuint)                                                            \
+  X(void, glPopName)                                                                     \
+  X(void, glPassThrough, GLfloat)                                                        \
   X(void, glLogicOp, GLenum)                                                             \
   X(void, glPolygonStipple, const GLubyte*)                                              \
   X(void, glGetPolygonStipple, GLubyte*)                                                 \

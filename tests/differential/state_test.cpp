@@ -7,6 +7,7 @@
 // use fixed seeds, so a failure reproduces.
 //
 // A discrepancy reads "step N <call>: <what>: Mesa <value>, fixedgl <value>".
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -139,6 +140,13 @@ const std::vector<Name>& queriedPnames() {
               FGL_NAME(GL_EDGE_FLAG_ARRAY_STRIDE), FGL_NAME(GL_PERSPECTIVE_CORRECTION_HINT),
               FGL_NAME(GL_POINT_SMOOTH_HINT), FGL_NAME(GL_LINE_SMOOTH_HINT), FGL_NAME(GL_POLYGON_SMOOTH_HINT),
               FGL_NAME(GL_FOG_HINT),
+              // accumulation and buffers
+              FGL_NAME(GL_ACCUM_RED_BITS), FGL_NAME(GL_ACCUM_GREEN_BITS), FGL_NAME(GL_ACCUM_BLUE_BITS),
+              FGL_NAME(GL_ACCUM_ALPHA_BITS), FGL_NAME(GL_ACCUM_CLEAR_VALUE), FGL_NAME(GL_DRAW_BUFFER),
+              FGL_NAME(GL_READ_BUFFER),
+              // selection and feedback
+              FGL_NAME(GL_RENDER_MODE), FGL_NAME(GL_NAME_STACK_DEPTH), FGL_NAME(GL_MAX_NAME_STACK_DEPTH),
+              FGL_NAME(GL_SELECTION_BUFFER_SIZE), FGL_NAME(GL_FEEDBACK_BUFFER_SIZE), FGL_NAME(GL_FEEDBACK_BUFFER_TYPE),
           },
           numbered("GL_LIGHT", GL_LIGHT0, 8)),
       numbered("GL_CLIP_PLANE", GL_CLIP_PLANE0, 6));
@@ -155,18 +163,17 @@ const std::vector<Name>& otherPnames() {
       FGL_NAME(GL_CURRENT_SECONDARY_COLOR), FGL_NAME(GL_COLOR_SUM), FGL_NAME(GL_POLYGON_STIPPLE),
       FGL_NAME(GL_LIST_MODE), FGL_NAME(GL_MAX_LIST_NESTING), FGL_NAME(GL_LIST_BASE), FGL_NAME(GL_LIST_INDEX),
       FGL_NAME(GL_FOG), FGL_NAME(GL_FOG_INDEX), FGL_NAME(GL_FOG_DENSITY), FGL_NAME(GL_FOG_START),
-      FGL_NAME(GL_FOG_END), FGL_NAME(GL_FOG_MODE), FGL_NAME(GL_FOG_COLOR), FGL_NAME(GL_ACCUM_CLEAR_VALUE),
+      FGL_NAME(GL_FOG_END), FGL_NAME(GL_FOG_MODE), FGL_NAME(GL_FOG_COLOR),
       FGL_NAME(GL_ATTRIB_STACK_DEPTH), FGL_NAME(GL_CLIENT_ATTRIB_STACK_DEPTH), FGL_NAME(GL_MAX_ATTRIB_STACK_DEPTH),
       FGL_NAME(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH), FGL_NAME(GL_MAX_NAME_STACK_DEPTH), FGL_NAME(GL_NAME_STACK_DEPTH),
       FGL_NAME(GL_INDEX_LOGIC_OP), FGL_NAME(GL_COLOR_LOGIC_OP), FGL_NAME(GL_LOGIC_OP_MODE),
-      FGL_NAME(GL_DRAW_BUFFER), FGL_NAME(GL_READ_BUFFER), FGL_NAME(GL_INDEX_CLEAR_VALUE),
+      FGL_NAME(GL_INDEX_CLEAR_VALUE),
       FGL_NAME(GL_INDEX_WRITEMASK), FGL_NAME(GL_RENDER_MODE), FGL_NAME(GL_MAP_COLOR), FGL_NAME(GL_MAP_STENCIL),
       FGL_NAME(GL_INDEX_SHIFT), FGL_NAME(GL_INDEX_OFFSET), FGL_NAME(GL_RED_SCALE), FGL_NAME(GL_RED_BIAS),
       FGL_NAME(GL_GREEN_SCALE), FGL_NAME(GL_GREEN_BIAS), FGL_NAME(GL_BLUE_SCALE), FGL_NAME(GL_BLUE_BIAS),
       FGL_NAME(GL_ALPHA_SCALE), FGL_NAME(GL_ALPHA_BIAS), FGL_NAME(GL_DEPTH_SCALE), FGL_NAME(GL_DEPTH_BIAS),
       FGL_NAME(GL_ZOOM_X), FGL_NAME(GL_ZOOM_Y), FGL_NAME(GL_MAX_EVAL_ORDER), FGL_NAME(GL_MAX_TEXTURE_SIZE),
-      FGL_NAME(GL_MAX_PIXEL_MAP_TABLE), FGL_NAME(GL_INDEX_BITS), FGL_NAME(GL_ACCUM_RED_BITS),
-      FGL_NAME(GL_ACCUM_GREEN_BITS), FGL_NAME(GL_ACCUM_BLUE_BITS), FGL_NAME(GL_ACCUM_ALPHA_BITS),
+      FGL_NAME(GL_MAX_PIXEL_MAP_TABLE), FGL_NAME(GL_INDEX_BITS),
       FGL_NAME(GL_AUTO_NORMAL), FGL_NAME(GL_MAP1_GRID_DOMAIN), FGL_NAME(GL_MAP1_GRID_SEGMENTS),
       FGL_NAME(GL_MAP2_GRID_DOMAIN), FGL_NAME(GL_MAP2_GRID_SEGMENTS), FGL_NAME(GL_MAP1_VERTEX_3),
       FGL_NAME(GL_MAP2_VERTEX_3), FGL_NAME(GL_TEXTURE_1D), FGL_NAME(GL_TEXTURE_2D), FGL_NAME(GL_TEXTURE_GEN_S),
@@ -234,6 +241,7 @@ const std::vector<Name> kMaterialParams = {
 const std::vector<Name> kArrayPointers = {
     FGL_NAME(GL_VERTEX_ARRAY_POINTER),   FGL_NAME(GL_NORMAL_ARRAY_POINTER),    FGL_NAME(GL_COLOR_ARRAY_POINTER),
     FGL_NAME(GL_TEXTURE_COORD_ARRAY_POINTER), FGL_NAME(GL_EDGE_FLAG_ARRAY_POINTER), FGL_NAME(GL_INDEX_ARRAY_POINTER),
+    FGL_NAME(GL_FEEDBACK_BUFFER_POINTER), FGL_NAME(GL_SELECTION_BUFFER_POINTER),
 };
 
 // Query buffers are pre-filled with this byte; a slot still holding it was not
@@ -288,6 +296,50 @@ void readCaps(GlApi& gl, const std::vector<Name>& caps, State& s) {
   }
 }
 
+// Texture state: the bound objects' parameters, level 0 of each target, the
+// environment and texgen.
+void readTextureState(GlApi& gl, State& s) {
+  static const Name kTexParams[] = {
+      FGL_NAME(GL_TEXTURE_MIN_FILTER), FGL_NAME(GL_TEXTURE_MAG_FILTER), FGL_NAME(GL_TEXTURE_WRAP_S),
+      FGL_NAME(GL_TEXTURE_WRAP_T), FGL_NAME(GL_TEXTURE_WRAP_R), FGL_NAME(GL_TEXTURE_BORDER_COLOR),
+      FGL_NAME(GL_TEXTURE_PRIORITY), FGL_NAME(GL_TEXTURE_RESIDENT), FGL_NAME(GL_TEXTURE_MIN_LOD),
+      FGL_NAME(GL_TEXTURE_MAX_LOD), FGL_NAME(GL_TEXTURE_BASE_LEVEL), FGL_NAME(GL_TEXTURE_MAX_LEVEL),
+      FGL_NAME(GL_TEXTURE_LOD_BIAS), FGL_NAME(GL_GENERATE_MIPMAP), FGL_NAME(GL_TEXTURE_COMPARE_MODE),
+      FGL_NAME(GL_TEXTURE_COMPARE_FUNC), FGL_NAME(GL_DEPTH_TEXTURE_MODE)};
+  static const Name kLevelParams[] = {
+      FGL_NAME(GL_TEXTURE_WIDTH), FGL_NAME(GL_TEXTURE_HEIGHT), FGL_NAME(GL_TEXTURE_BORDER),
+      FGL_NAME(GL_TEXTURE_INTERNAL_FORMAT), FGL_NAME(GL_TEXTURE_RED_SIZE), FGL_NAME(GL_TEXTURE_ALPHA_SIZE),
+      FGL_NAME(GL_TEXTURE_LUMINANCE_SIZE), FGL_NAME(GL_TEXTURE_INTENSITY_SIZE)};
+  static const Name kEnvParams[] = {
+      FGL_NAME(GL_TEXTURE_ENV_MODE), FGL_NAME(GL_TEXTURE_ENV_COLOR), FGL_NAME(GL_COMBINE_RGB),
+      FGL_NAME(GL_COMBINE_ALPHA), FGL_NAME(GL_SRC0_RGB), FGL_NAME(GL_SRC2_ALPHA), FGL_NAME(GL_OPERAND1_RGB),
+      FGL_NAME(GL_OPERAND0_ALPHA), FGL_NAME(GL_RGB_SCALE), FGL_NAME(GL_ALPHA_SCALE)};
+  static const Name kGenParams[] = {FGL_NAME(GL_TEXTURE_GEN_MODE), FGL_NAME(GL_OBJECT_PLANE), FGL_NAME(GL_EYE_PLANE)};
+  for (const Name& t : {FGL_NAME(GL_TEXTURE_1D), FGL_NAME(GL_TEXTURE_2D)}) {
+    for (const Name& p : kTexParams) {
+      const std::string args = "(" + t.name + ", " + p.name + ")";
+      s["glGetTexParameterfv" + args] = readBack<GLfloat>(gl, [&](GLfloat* v) { gl.glGetTexParameterfv(t.value, p.value, v); });
+      s["glGetTexParameteriv" + args] = readBack<GLint>(gl, [&](GLint* v) { gl.glGetTexParameteriv(t.value, p.value, v); });
+    }
+    for (const Name& p : kLevelParams) {
+      const std::string args = "(" + t.name + ", 0, " + p.name + ")";
+      s["glGetTexLevelParameteriv" + args] =
+          readBack<GLint>(gl, [&](GLint* v) { gl.glGetTexLevelParameteriv(t.value, 0, p.value, v); });
+    }
+  }
+  for (const Name& p : kEnvParams) {
+    s["glGetTexEnvfv(" + p.name + ")"] = readBack<GLfloat>(gl, [&](GLfloat* v) { gl.glGetTexEnvfv(GL_TEXTURE_ENV, p.value, v); });
+    s["glGetTexEnviv(" + p.name + ")"] = readBack<GLint>(gl, [&](GLint* v) { gl.glGetTexEnviv(GL_TEXTURE_ENV, p.value, v); });
+  }
+  for (const Name& c : {FGL_NAME(GL_S), FGL_NAME(GL_T), FGL_NAME(GL_R), FGL_NAME(GL_Q)})
+    for (const Name& p : kGenParams) {
+      const std::string args = "(" + c.name + ", " + p.name + ")";
+      s["glGetTexGendv" + args] = readBack<GLdouble>(gl, [&](GLdouble* v) { gl.glGetTexGendv(c.value, p.value, v); });
+      s["glGetTexGenfv" + args] = readBack<GLfloat>(gl, [&](GLfloat* v) { gl.glGetTexGenfv(c.value, p.value, v); });
+      s["glGetTexGeniv" + args] = readBack<GLint>(gl, [&](GLint* v) { gl.glGetTexGeniv(c.value, p.value, v); });
+    }
+}
+
 State readState(GlApi& gl) {
   State s;
   readPnames(gl, queriedPnames(), s);
@@ -309,6 +361,7 @@ State readState(GlApi& gl) {
         readBack<GLdouble>(gl, [&](GLdouble* v) { gl.glGetClipPlane(GL_CLIP_PLANE0 + i, v); });
   for (const Name& p : kArrayPointers)
     s["glGetPointerv(" + p.name + ")"] = readBack<void*>(gl, [&](void** v) { gl.glGetPointerv(p.value, v); });
+  readTextureState(gl, s);
   return s;
 }
 
@@ -342,6 +395,7 @@ struct Sequence {
 
 std::string returned(GLboolean b) { return "returned " + text(b); }
 std::string returned(GLenum e) { return "returned " + errorName(e); }
+std::string returned(GLint i) { return "returned " + std::to_string(i); }  // glRenderMode
 std::string returned(const std::string& text) { return text; }
 std::string returned(const GLubyte* s) { return s ? "returned a string" : "returned NULL"; }
 
@@ -389,6 +443,8 @@ GLdouble gDoubles[kSlots];
 GLint gInts[kSlots];
 GLboolean gBooleans[kSlots];
 GLvoid* gPointer;
+GLuint gSelectBuffer[64];
+GLfloat gFeedbackBuffer[64];
 unsigned char gPixels[64 * 64 * 4 * 4];
 const GLfloat kTriangle[] = {-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0};
 const GLfloat kColors[] = {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1, 1, 1, 1, 1};
@@ -510,10 +566,10 @@ TEST_F(StateTest, DefaultsAtContextCreation) {
 // fixedgl yet. Listed, printed, and excluded from the failure until then.
 bool isPendingFeatureQuery(const std::string& key) {
   static const char* const kPending[] = {
-      "ACCUM", "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)",
-      "FEEDBACK", "MAP_COLOR", "MAP_STENCIL",
-      "TEXTURE", "MAX_PIXEL_MAP_TABLE", "NAME_STACK_DEPTH", "PIXEL_MAP", "SAMPLE_COVERAGE_",
-      "SELECTION_BUFFER", "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
+      "ACTIVE_TEXTURE", "_BIAS)", "_SCALE)",
+      "MAP_COLOR", "MAP_STENCIL",
+      "TEXTURE", "MAX_PIXEL_MAP_TABLE", "PIXEL_MAP", "SAMPLE_COVERAGE_",
+      "IMAGE_HEIGHT", "SKIP_IMAGES", "ZOOM_"};
   for (const char* p : kPending)
     if (key.find(p) != std::string::npos) return true;
   return false;
@@ -1299,6 +1355,142 @@ TEST_F(StateTest, AttributeStacks) {
 }
 
 
+// glRenderMode, the buffers and the name stack: errors, limits, calls ignored
+// outside their mode, calls inside glBegin/glEnd and compiled into lists.
+TEST_F(StateTest, SelectionAndFeedbackCalls) {
+  std::vector<Step> stack = {CALL(glSelectBuffer(64, gSelectBuffer)), CALL(glRenderMode(GL_SELECT))};
+  for (int i = 0; i < 66; ++i) stack.push_back(CALL(glPushName(GLuint(i))));
+  for (int i = 0; i < 66; ++i) stack.push_back(CALL(glPopName()));
+  stack.push_back(CALL(glRenderMode(GL_RENDER)));
+  std::vector<Sequence> sequences = {
+      {"name stack overflow and underflow", stack},
+      {"name commands outside GL_SELECT are ignored",
+       {CALL(glPushName(1)), CALL(glPopName()), CALL(glPopName()), CALL(glLoadName(2)), CALL(glInitNames()),
+        CALL(glPassThrough(1))}},
+      {"name commands in GL_SELECT",
+       {CALL(glSelectBuffer(64, gSelectBuffer)), CALL(glRenderMode(GL_SELECT)), CALL(glLoadName(1)),
+        CALL(glPushName(3)), CALL(glLoadName(4)), CALL(glPushName(5)), CALL(glInitNames()), CALL(glPopName()),
+        CALL(glPassThrough(2)), CALL(glSelectBuffer(8, gSelectBuffer)), CALL(glSelectBuffer(-1, gSelectBuffer)),
+        CALL(glRenderMode(GL_FEEDBACK)), CALL(glRenderMode(GL_RENDER))}},
+      {"render mode without buffers and with bad enums",
+       {CALL(glRenderMode(GL_SELECT)), CALL(glRenderMode(GL_FEEDBACK)), CALL(glRenderMode(0x1234)),
+        CALL(glRenderMode(GL_RENDER)), CALL(glRenderMode(GL_SELECT + 5))}},
+      {"feedback buffer errors",
+       {CALL(glFeedbackBuffer(-1, GL_3D, gFeedbackBuffer)), CALL(glFeedbackBuffer(4, 0x1234, gFeedbackBuffer)),
+        CALL(glFeedbackBuffer(4, GL_3D_COLOR, gFeedbackBuffer)), CALL(glFeedbackBuffer(4, GL_2D, nullptr)),
+        CALL(glFeedbackBuffer(0, GL_4D_COLOR_TEXTURE, nullptr)), CALL(glFeedbackBuffer(64, GL_3D, gFeedbackBuffer)),
+        CALL(glRenderMode(GL_FEEDBACK)), CALL(glFeedbackBuffer(8, GL_2D, gFeedbackBuffer)), CALL(glPassThrough(3)),
+        CALL(glPushName(1)), CALL(glRenderMode(GL_SELECT)), CALL(glRenderMode(GL_RENDER))}},
+      {"select buffer with a zero size",
+       {CALL(glSelectBuffer(0, gSelectBuffer)), CALL(glRenderMode(GL_SELECT)), CALL(glPushName(9)),
+        CALL(glRenderMode(GL_RENDER))}},
+      {"selection and feedback calls inside glBegin/glEnd",
+       {CALL(glSelectBuffer(64, gSelectBuffer)), CALL(glRenderMode(GL_SELECT)), INSIDE(glBegin(GL_POINTS)),
+        INSIDE(glPushName(1)), INSIDE(glLoadName(1)), INSIDE(glPopName()), INSIDE(glInitNames()),
+        INSIDE(glPassThrough(1)), INSIDE(glRenderMode(GL_RENDER)), INSIDE(glSelectBuffer(4, gSelectBuffer)),
+        INSIDE(glFeedbackBuffer(4, GL_2D, gFeedbackBuffer)), CALL(glEnd()), CALL(glRenderMode(GL_RENDER))}},
+      {"name commands compiled into a list",
+       {CALL(glSelectBuffer(64, gSelectBuffer)), CALL(glNewList(5, GL_COMPILE)), CALL(glPushName(1)),
+        CALL(glPushName(2)), CALL(glLoadName(3)), CALL(glPopName()), CALL(glInitNames()), CALL(glPassThrough(1)),
+        CALL(glPopName()), CALL(glEndList()), CALL(glRenderMode(GL_SELECT)), CALL(glCallList(5)),
+        CALL(glNewList(6, GL_COMPILE_AND_EXECUTE)), CALL(glPushName(7)), CALL(glRenderMode(GL_RENDER)),
+        CALL(glEndList()), CALL(glCallList(6)), CALL(glRenderMode(GL_SELECT)), CALL(glCallList(6)), CALL(glCallList(6)),
+        CALL(glNewList(7, GL_COMPILE)), CALL(glBegin(GL_POINTS)), CALL(glPushName(3)), CALL(glEnd()),
+        CALL(glEndList()), CALL(glCallList(7)), CALL(glRenderMode(GL_RENDER)), CALL(glDeleteLists(5, 3))}},
+  };
+  expectAgree(sequences);
+}
+
+// Texture objects, parameters, environment and texgen: valid and invalid calls,
+// calls inside glBegin/glEnd, and the texture group of the attribute stack.
+TEST_F(StateTest, TextureState) {
+  static GLuint names[4];
+  static const GLuint kNames[] = {5, 6, 0, 77};
+  static const GLclampf kPriorities[] = {0.25f, -1.0f, 0.5f, 2.0f};
+  static GLboolean residences[4];
+  const GLenum bad = 0x1234;
+  std::vector<Sequence> seqs = {
+      {"objects",
+       {CALL(glGenTextures(3, names)), CALL(glGenTextures(-1, names)), CALL(glBindTexture(GL_TEXTURE_2D, 5)),
+        CALL(glBindTexture(GL_TEXTURE_1D, 5)), CALL(glBindTexture(GL_TEXTURE_1D, 6)), CALL(glIsTexture(5)),
+        CALL(glIsTexture(6)), CALL(glIsTexture(1)), CALL(glIsTexture(0)), CALL(glIsTexture(9)),
+        CALL(glBindTexture(bad, 7)), CALL(glPrioritizeTextures(4, kNames, kPriorities)),
+        CALL(glPrioritizeTextures(-1, kNames, kPriorities)), CALL(glAreTexturesResident(2, kNames, residences)),
+        CALL(glAreTexturesResident(4, kNames, residences)), CALL(glAreTexturesResident(-2, kNames, residences)),
+        CALL(glDeleteTextures(2, kNames)), CALL(glIsTexture(5)), CALL(glDeleteTextures(-1, kNames)),
+        CALL(glGenTextures(2, names)), CALL(glBindTexture(GL_TEXTURE_2D, 0))}},
+      {"parameters",
+       {CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, bad)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)),
+        CALL(glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, float(GL_NEAREST) + 0.4f)),
+        CALL(glTexParameterf(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, float(GL_CLAMP_TO_EDGE))),
+        CALL(glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_T, GL_MIRRORED_REPEAT)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_BORDER)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_LINEAR)),
+        CALL(glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, fv(0.5f, -0.5f, 1.5f, 0.25f))),
+        CALL(glTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_BORDER_COLOR, iv(0x40000000, -1, 0x7fffffff, 7))),
+        CALL(glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1)),
+        CALL(glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 1.5f)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, -3)),
+        CALL(glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 2.5f)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 2)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, -1)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 5)),
+        CALL(glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 0.75f)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, 1)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_GREATER)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, bad, 0)), CALL(glTexParameteri(bad, GL_TEXTURE_MIN_FILTER, GL_LINEAR)),
+        CALL(glGetTexParameteriv(bad, GL_TEXTURE_MIN_FILTER, gInts)),
+        CALL(glGetTexParameteriv(GL_TEXTURE_2D, bad, gInts))}},
+      {"environment",
+       {CALL(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, bad)),
+        CALL(glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, float(GL_BLEND))),
+        CALL(glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, fv(0.5f, -0.5f, 1.5f, 0.25f))),
+        CALL(glTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, iv(0x40000000, -1, 0x7fffffff, 7))),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, GL_PRIMARY_COLOR)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_ALPHA)),
+        CALL(glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f)), CALL(glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 3.0f)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, bad, 0)), CALL(glTexEnvi(bad, GL_TEXTURE_ENV_MODE, GL_DECAL)),
+        CALL(glGetTexEnviv(GL_TEXTURE_ENV, bad, gInts)), CALL(glGetTexEnvfv(bad, GL_TEXTURE_ENV_MODE, gFloats))}},
+      {"texgen",
+       {CALL(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)), CALL(glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)),
+        CALL(glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP)),
+        CALL(glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_NORMAL_MAP)), CALL(glTexGenf(GL_T, GL_TEXTURE_GEN_MODE, float(GL_OBJECT_LINEAR))),
+        CALL(glTexGenfv(GL_S, GL_OBJECT_PLANE, fv(1.5f, -2, 3.25f, 0.5f))), CALL(glRotatef(30, 1, 2, 3)),
+        CALL(glScalef(2, 0.5f, 3)), CALL(glTexGenfv(GL_T, GL_EYE_PLANE, fv(0.25f, 1, -2, 0.75f))),
+        CALL(glTranslatef(1, 2, 3)), CALL(glTexGendv(GL_Q, GL_EYE_PLANE, dv(1, 2, 3, 4))),
+        CALL(glTexGenf(GL_S, GL_EYE_PLANE, 2)), CALL(glTexGeni(bad, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR)),
+        CALL(glTexGeni(GL_S, bad, GL_EYE_LINEAR)), CALL(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, bad)),
+        CALL(glGetTexGeniv(bad, GL_TEXTURE_GEN_MODE, gInts)), CALL(glGetTexGenfv(GL_S, bad, gFloats))}},
+      {"texture calls inside glBegin/glEnd",
+       {CALL(glBegin(GL_POINTS)), INSIDE(glBindTexture(GL_TEXTURE_2D, 3)), INSIDE(glGenTextures(1, names)),
+        INSIDE(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)),
+        INSIDE(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL)),
+        INSIDE(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)), INSIDE(glIsTexture(3)), CALL(glEnd())}},
+      {"texture group of the attribute stack",
+       {CALL(glBindTexture(GL_TEXTURE_2D, 4)), CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP)),
+        CALL(glPushAttrib(GL_TEXTURE_BIT)), CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT)),
+        CALL(glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)),
+        CALL(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD)), CALL(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR)),
+        CALL(glBindTexture(GL_TEXTURE_2D, 8)), CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)),
+        CALL(glPopAttrib()), CALL(glPushAttrib(GL_ALL_ATTRIB_BITS)), CALL(glDeleteTextures(1, kNames + 3)),
+        CALL(glBindTexture(GL_TEXTURE_1D, 9)), CALL(glPopAttrib())}},
+      {"texture group pushed before any bind",
+       {CALL(glPushAttrib(GL_TEXTURE_BIT)), CALL(glBindTexture(GL_TEXTURE_2D, 4)),
+        CALL(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP)),
+        CALL(glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_T, GL_CLAMP)), CALL(glPopAttrib()),
+        CALL(glBindTexture(GL_TEXTURE_2D, 4))}},
+  };
+  expectAgree(seqs);
+}
+
 // Colour-index calls in an RGBA context: accepted, kept and queryable, also
 // inside glBegin/glEnd and through the attribute stack.
 TEST_F(StateTest, ColourIndexCalls) {
@@ -1328,6 +1520,74 @@ TEST_F(StateTest, ColourIndexCalls) {
   steps.push_back(CALL(glEnd()));
   steps.push_back(makeStep("read index state", indexState));
   expectAgree({{"index state", steps}});
+}
+
+// ---------------------------------------------------------------- accumulation and buffers
+
+// glAccum, glClearAccum, glDrawBuffer, glReadBuffer (not in the shared table), from the same library.
+template <class F>
+F entryPoint(GlApi& gl, const char* name) {
+  return reinterpret_cast<F>(dlsym(gl.handle, name));
+}
+void callAccum(GlApi& gl, GLenum op, GLfloat v) { entryPoint<void (*)(GLenum, GLfloat)>(gl, "glAccum")(op, v); }
+void callClearAccum(GlApi& gl, GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  entryPoint<void (*)(GLfloat, GLfloat, GLfloat, GLfloat)>(gl, "glClearAccum")(r, g, b, a);
+}
+void callDrawBuffer(GlApi& gl, GLenum b) { entryPoint<void (*)(GLenum)>(gl, "glDrawBuffer")(b); }
+void callReadBuffer(GlApi& gl, GLenum b) { entryPoint<void (*)(GLenum)>(gl, "glReadBuffer")(b); }
+#define ACCUM_CALL(fn, ...) makeStep(#fn "(" #__VA_ARGS__ ")", [=](GlApi& gl) { call##fn(gl, __VA_ARGS__); })
+#define ACCUM_INSIDE(fn, ...) makeStep(#fn "(" #__VA_ARGS__ ")", [=](GlApi& gl) { call##fn(gl, __VA_ARGS__); }, true)
+
+// The context has no accumulation buffer (glAccum: GL_INVALID_OPERATION after the
+// operation is checked) and one single-buffered colour buffer.
+TEST_F(StateTest, AccumulationAndBufferCalls) {
+  const GLenum names[] = {GL_NONE,  GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT, GL_FRONT,
+                          GL_BACK,  GL_LEFT,       GL_RIGHT,       GL_FRONT_AND_BACK, GL_AUX0, GL_AUX3,
+                          GL_AUX3 + 1, 0x8CE0,     0x8CFF,         0x8D00,       GL_TRIANGLES, 0x1234};
+  std::vector<Step> buffers;
+  for (GLenum n : names) {
+    buffers.push_back(ACCUM_CALL(DrawBuffer, n));
+    buffers.push_back(ACCUM_CALL(ReadBuffer, n));
+  }
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Sequence> sequences = {
+      {"glDrawBuffer / glReadBuffer names", buffers},
+      {"glAccum without an accumulation buffer",
+       {ACCUM_CALL(Accum, GL_ACCUM, 0.5f), ACCUM_CALL(Accum, GL_LOAD, 1.0f), ACCUM_CALL(Accum, GL_RETURN, 1.0f),
+        ACCUM_CALL(Accum, GL_MULT, 1.0f), ACCUM_CALL(Accum, GL_ADD, 0.0f), ACCUM_CALL(Accum, GL_FRONT, 1.0f),
+        ACCUM_CALL(Accum, 0, 1.0f), CALL(glClear(GL_ACCUM_BUFFER_BIT))}},
+      {"glClearAccum values",
+       {ACCUM_CALL(ClearAccum, 0.25f, -0.5f, 0.75f, 1.0f), ACCUM_CALL(ClearAccum, 2.0f, -3.0f, 1.0001f, -1.0001f),
+        ACCUM_CALL(ClearAccum, nan, 0.1f, -nan, 0.3f), ACCUM_CALL(ClearAccum, 1e-30f, -0.0f, 0.999999f, 0.5f)}},
+      {"glPushAttrib of the accumulation, colour and pixel groups",
+       {ACCUM_CALL(ClearAccum, 0.1f, 0.2f, 0.3f, 0.4f),
+        CALL(glPushAttrib(GL_ACCUM_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT)),
+        ACCUM_CALL(ClearAccum, 0.9f, 0.8f, 0.7f, 0.6f), ACCUM_CALL(DrawBuffer, GL_NONE),
+        ACCUM_CALL(ReadBuffer, GL_BACK), CALL(glPopAttrib()), CALL(glPushAttrib(GL_ALL_ATTRIB_BITS)),
+        ACCUM_CALL(DrawBuffer, GL_FRONT_AND_BACK), ACCUM_CALL(ReadBuffer, GL_NONE), CALL(glPopAttrib()),
+        CALL(glPushAttrib(GL_ACCUM_BUFFER_BIT)), ACCUM_CALL(DrawBuffer, GL_LEFT), CALL(glPopAttrib())}},
+      // A change under an inner push that does not save its group is forgotten by the
+      // reference's outer pop (it restores only groups changed at its own level).
+      {"nested pushes and the changed-groups rule",
+       {CALL(glPushAttrib(GL_ACCUM_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT)),
+        CALL(glPushAttrib(GL_ENABLE_BIT)), ACCUM_CALL(ClearAccum, 0.5f, 0.5f, 0.5f, 0.5f),
+        ACCUM_CALL(DrawBuffer, GL_NONE), ACCUM_CALL(ReadBuffer, GL_NONE), CALL(glPopAttrib()), CALL(glPopAttrib()),
+        CALL(glPushAttrib(GL_COLOR_BUFFER_BIT)), ACCUM_CALL(DrawBuffer, GL_AUX1), CALL(glPopAttrib()),
+        CALL(glPushAttrib(GL_ACCUM_BUFFER_BIT)), ACCUM_CALL(ClearAccum, 0.5f, 0.5f, 0.5f, 0.5f), CALL(glPopAttrib())}},
+      {"accumulation and buffer calls inside glBegin/glEnd",
+       {CALL(glBegin(GL_POINTS)), ACCUM_INSIDE(Accum, GL_LOAD, 1.0f), ACCUM_INSIDE(Accum, 0x1234, 1.0f),
+        ACCUM_INSIDE(ClearAccum, 1.0f, 1.0f, 1.0f, 1.0f), ACCUM_INSIDE(DrawBuffer, GL_NONE),
+        ACCUM_INSIDE(ReadBuffer, GL_NONE), CALL(glEnd())}},
+      {"accumulation and buffer calls compiled into lists",
+       {CALL(glNewList(3, GL_COMPILE)), ACCUM_CALL(ClearAccum, 0.3f, 0.3f, 0.3f, 0.3f),
+        ACCUM_CALL(DrawBuffer, GL_NONE), ACCUM_CALL(ReadBuffer, GL_NONE), ACCUM_CALL(DrawBuffer, 0x1234),
+        ACCUM_CALL(Accum, GL_ADD, 0.5f), CALL(glEndList()), CALL(glCallList(3)),
+        CALL(glNewList(4, GL_COMPILE_AND_EXECUTE)), ACCUM_CALL(DrawBuffer, GL_BACK), ACCUM_CALL(ReadBuffer, GL_AUX0),
+        CALL(glEndList()), CALL(glNewList(5, GL_COMPILE)), CALL(glBegin(GL_POINTS)),
+        ACCUM_CALL(Accum, GL_LOAD, 1.0f), CALL(glEnd()), CALL(glEndList()), CALL(glCallList(5)),
+        CALL(glDeleteLists(3, 3))}},
+  };
+  expectAgree(sequences);
 }
 
 }  // namespace

@@ -624,8 +624,20 @@ class Session {
     int elementBytes = 0, packedComponents = 0;
     switch (type) {
       case GL_UNSIGNED_BYTE: case GL_BYTE: elementBytes = 1; break;
-      case GL_UNSIGNED_SHORT: case GL_SHORT: elementBytes = 2; break;
+      case GL_UNSIGNED_SHORT: case GL_SHORT: case GL_HALF_FLOAT: elementBytes = 2; break;
       case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: elementBytes = 4; break;
+      case GL_BITMAP: {
+        // Stencil as bits (the only format GL_BITMAP reads): an upper bound,
+        // whole padded rows of (skip + row length) bits.
+        if (format != GL_STENCIL_INDEX || w < 0 || h < 0) return -1;
+        if (w == 0 || h == 0) return 0;
+        const fgl::PixelStoreModes& bp = ctx_->engine().state().pack;
+        const int64_t bits = int64_t(bp.skipPixels) + (bp.rowLength > 0 ? bp.rowLength : w);
+        const int64_t rowBytes = ((bits + 7) / 8 + bp.alignment - 1) / bp.alignment * bp.alignment;
+        const int64_t rows = int64_t(bp.skipRows) + h;
+        if (rows > kMaxReadBytes / rowBytes) return kMaxReadBytes + 1;
+        return rows * rowBytes;
+      }
       case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV: elementBytes = 1; packedComponents = 3; break;
       case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV: elementBytes = 2; packedComponents = 3; break;
       case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV: case GL_UNSIGNED_SHORT_5_5_5_1:
@@ -643,8 +655,10 @@ class Session {
     const int64_t pixelBytes = packedComponents ? elementBytes : int64_t(comps) * elementBytes;
     const int64_t rowPixels = pk.rowLength > 0 ? pk.rowLength : w;
     int64_t rowBytes = rowPixels * pixelBytes;
+    // Rows padded to the alignment whatever the element size, as the reference
+    // (_mesa_image_row_stride) and so fixedgl write them (not the spec's rule).
     const int64_t a = pk.alignment;
-    if (elementBytes < a) rowBytes = (rowBytes + a - 1) / a * a;
+    rowBytes = (rowBytes + a - 1) / a * a;
     // The last row holds only its w pixels. (Anything over the fuzzer's limit is just "too big".)
     const int64_t rows = int64_t(pk.skipRows) + h - 1;
     if (rows > kMaxReadBytes / rowBytes) return kMaxReadBytes + 1;

@@ -100,6 +100,16 @@ fixedgl_program(bezmesh 6 EVENTS bezmesh.events)       # lit patch: GL_AUTO_NORM
 fixedgl_program(surface 6 EVENTS surface.events)       # GLU NURBS surface, fill / outline, tolerance
 fixedgl_program(trim 5 EVENTS trim.events)             # trimmed GLU NURBS surface (pwl + NURBS trim loops)
 fixedgl_program(tess 7 EVENTS tess.events)             # GLU tessellator: holes, self-intersecting star, combine
+fixedgl_program(checker 5 EVENTS checker.events)       # glTexImage2D, NEAREST/LINEAR filters, REPEAT/CLAMP, DECAL/MODULATE
+fixedgl_program(mipmap 6 EVENTS mipmap.events)         # mip levels one by one, every *_MIPMAP_* min filter
+fixedgl_program(texbind 5 EVENTS texbind.events)       # texture objects, glTexSubImage2D, GL_REPLACE
+fixedgl_program(accanti 5 EVENTS accanti.events)       # accumulation buffer: jittered antialiasing
+fixedgl_program(dof 5 EVENTS dof.events)               # accumulation buffer: depth of field
+fixedgl_program(image 6 EVENTS image.events)           # glDrawPixels, glPixelZoom, glCopyPixels
+fixedgl_program(picksquare 6 EVENTS picksquare.events) # selection: name stack, hit records
+fixedgl_program(pickdepth 5 EVENTS pickdepth.events)   # selection: hit records with depth ranges
+fixedgl_program(feedback 4 EVENTS feedback.events)     # feedback: GL_3D_COLOR, glPassThrough
+fixedgl_program(aaline 6 EVENTS aaline.events)         # GL_LINE_SMOOTH with SRC_ALPHA blending, widths, toggled
 
 # Tier 2 teaching programs waiting for a feature that is not implemented yet:
 # NOT registered as tests. Each entry is "name|frames|feature it waits for";
@@ -108,20 +118,10 @@ fixedgl_program(tess 7 EVENTS tess.events)             # GLU tessellator: holes,
 # reports 0 differing pixels on every frame, move the entry up as
 # fixedgl_program(name N EVENTS name.events).
 set(FIXEDGL_PENDING_PROGRAMS
-  "checker|5|textures: glTexImage2D, NEAREST/LINEAR filters, REPEAT/CLAMP wrap, DECAL/MODULATE"
-  "mipmap|6|textures: mip levels uploaded one by one, every *_MIPMAP_* min filter"
-  "texbind|5|textures: texture objects (glGenTextures/glBindTexture/glDeleteTextures), glTexSubImage2D, GL_REPLACE"
-  "texgen|7|textures: glTexImage1D, glTexGen OBJECT_LINEAR / EYE_LINEAR / SPHERE_MAP"
-  "aaline|6|antialiased lines: GL_LINE_SMOOTH coverage with blending (its aliased frame 4 already matches)"
-  "accanti|5|accumulation buffer: glAccum ACCUM/RETURN, glClear(GL_ACCUM_BUFFER_BIT) between frames"
-  "dof|5|accumulation buffer: glAccum ACCUM/RETURN, glClear(GL_ACCUM_BUFFER_BIT) between frames"
-  # The next four already give 0 differing pixels (and the same stdout) on the
-  # uncommitted pixel-rectangle and selection/feedback work in the working tree:
-  # register them once that work is committed.
-  "image|6|glDrawPixels, glPixelZoom, glCopyPixels"
-  "picksquare|6|selection: glRenderMode(GL_SELECT), name stack, hit records"
-  "pickdepth|5|selection: hit records with depth ranges"
-  "feedback|4|feedback: glFeedbackBuffer GL_3D_COLOR, glPassThrough")
+  # texgen: frames 0-4 and 6 are identical; frame 5 (the sphere map's first
+  # frame) has 1 pixel of 72000 one step off (R 101 vs Mesa's 102, linear
+  # filtering): not yet understood, so not registered.
+  "texgen|7|textures: glTexImage1D, glTexGen OBJECT_LINEAR / EYE_LINEAR / SPHERE_MAP")
 
 # The headless back end's error handling: bad settings stop the program with a
 # clear message and a non-zero exit (2).
