@@ -17,7 +17,6 @@ add_library(fixedgl SHARED
   core/engine_raster.cpp
   core/engine_state.cpp
   core/engine_texture.cpp
-  core/engine_texture_draw.cpp
   core/engine_select.cpp
   core/engine_accum.cpp
   framebuffer/accum.cpp

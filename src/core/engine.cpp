@@ -108,8 +108,11 @@ std::string Engine::pipelineKey() { return validate().key.toString(); }
 
 const DerivedState& Engine::validate() {
   if (!derivedValid_) {
-    computeDerivedState(st_, fb_, mode_, enabledTexture(), derived_);
-    attachSampler();
+    computeDerivedState(st_, fb_, mode_, activeTexture(), derived_);
+    if (derived_.texturing) {
+      samplerView_ = tex::makeSamplerView(derived_.texture, st_.texture.lodBias);
+      derived_.fragment.sampler = &samplerView_;
+    }
     updatePolygonStipple();
     derived_.specialisedKernels = specialisedKernels_;
     derivedValid_ = true;

@@ -18,6 +18,7 @@
 #include "pixels/bitmap.hpp"
 #include "select/feedback.hpp"
 #include "state/gl_state.hpp"
+#include "texture/sampler.hpp"
 #include "texture/texture_store.hpp"
 #include "vertex/vertex_processor.hpp"
 #include "vertex/vertex_types.hpp"
@@ -322,11 +323,9 @@ class Engine {
     markDirty();
   }
   const DerivedState& validate();
-  // The texture the fragment stage samples, and the sampler prepared for it
-  // at validation (engine_texture_draw.cpp).
-  tex::ActiveTexture enabledTexture();
-  void attachSampler();
-  std::shared_ptr<const tex::SamplerView> sampler_;
+  // The sampler prepared at validation for the texture a draw samples
+  // (DerivedState's FragmentState points at it).
+  tex::SamplerView samplerView_;
   MatrixStack& currentStack();
   void matrixChanged();
   void emitVertex(const float pos[4]);
